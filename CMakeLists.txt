@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(SpiralCool VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SPIRALCOOL_TESTS "Build the test suite" ON)
+option(SPIRALCOOL_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SPIRALCOOL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Warnings apply to our own targets only, never to the libraries' headers.
+set(SPIRALCOOL_WARNINGS -Wall -Wextra -Wpedantic)
+if(SPIRALCOOL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(cli)
+
+if(SPIRALCOOL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
