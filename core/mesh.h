@@ -1,7 +1,8 @@
 #pragma once
 /// \file mesh.h
-/// The one triangle-mesh type of SpiralCool: an OpenMesh half-edge mesh whose points and normals are
-/// Eigen vectors, plus the few queries every stage needs. Conversions live here and nowhere else.
+/// The one triangle-mesh type of SpiralCool: an OpenMesh half-edge mesh whose points and normals
+/// are Eigen vectors, plus the few queries every stage needs. Conversions live here and nowhere
+/// else.
 
 // OpenMesh's vector_traits must be declared before its Eigen adapter specialises them.
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -29,8 +30,9 @@ using Mesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 using Vec3 = Eigen::Vector3d;
 using Face = std::array<int, 3>;
 
-/// Builds a mesh from indexed triangles. Vertex order is kept (vertex i of the result is points[i]).
-/// \throw InputError when a face is refused by the half-edge structure (non-manifold edge or vertex,
+/// Builds a mesh from indexed triangles. Vertex order is kept (vertex i of the result is
+/// points[i]). \throw InputError when a face is refused by the half-edge structure (non-manifold
+/// edge or vertex,
 ///        or a face whose orientation contradicts its neighbours); `what` names the source.
 Mesh make_mesh(const std::vector<Vec3>& points, const std::vector<Face>& faces,
                const std::string& what = "mesh");

@@ -1,0 +1,42 @@
+#pragma once
+/// \file shapes.h
+/// Generated working surfaces with known answers, for tests, benchmarks and the embedded default
+/// job. Every generator is deterministic: the same options give the same mesh, byte for byte, on
+/// every machine (its random numbers come from splitmix64, not from <random>'s distributions).
+///
+/// The triangulations are deliberately irregular: concentric rings of vertices whose counts follow
+/// the circumference, a random phase per ring, and a random displacement of every interior vertex.
+
+#include <cstdint>
+
+#include "core/mesh.h"
+
+namespace spiralcool {
+
+struct ShapeOptions {
+  double edge_mm = 2.0;  ///< target edge length (mm)
+  double jitter = 0.25;  ///< displacement of interior vertices, as a fraction of edge_mm (0 = none)
+  std::uint64_t seed = 1;  ///< seed of the deterministic random numbers
+};
+
+/// Flat disk of the given radius in the plane z = 0, normal +z. Exact boundary distance: R − r.
+Mesh make_disk(double radius_mm, const ShapeOptions& options = {});
+
+/// Upper hemisphere (z ≥ 0) of the given radius centred at the origin, bounded by its equator,
+/// normal outwards. Exact boundary distance: R(π/2 − θ), θ the polar angle from +z.
+Mesh make_hemisphere(double radius_mm, const ShapeOptions& options = {});
+
+/// Square [0, side]² in z = 0 on a jittered grid with random diagonals. Exact boundary distance:
+/// distance to the nearest side.
+Mesh make_square(double side_mm, const ShapeOptions& options = {});
+
+/// Upper half of the ellipsoid x²/a² + y²/b² + z²/c² = 1 (z ≥ 0), bounded by the ellipse in z = 0,
+/// normal outwards: a helmet-like dome.
+Mesh make_dome(double a_mm, double b_mm, double c_mm, const ShapeOptions& options = {});
+
+/// The embedded default working surface: a helmet-like dome of 254.6 × 341.6 × 169.7 mm, about the
+/// paper's helmet (229.8 × 316.6 × 157.0 mm) grown by its channel depth l_m = 12.7 mm, with edges
+/// of about W/8 = 2.5 mm (≈ 53k triangles, the size of the paper's helmet mesh).
+Mesh make_default_dome();
+
+}  // namespace spiralcool
