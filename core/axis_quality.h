@@ -1,0 +1,56 @@
+#pragma once
+/// \file axis_quality.h
+/// Measures of a channel axis on its working surface: spacing between neighbouring turns,
+/// self-intersection, and coverage of the surface (the share within 0.6·W of an axis). Used by
+/// the report and by the tests alike.
+
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace spiralcool {
+
+/// For every axis point, the distance (mm) to the nearest axis point whose BDM differs from its own
+/// by at least pitch/2 — on an evenly spaced spiral, the neighbouring turn, at distance ≈ W.
+/// +inf where no such point exists. `bdm` holds the BDM value of each axis point. The axis is
+/// densified to pitch/50 so the result errs by at most pitch/100.
+std::vector<double> neighbour_spacing(const std::vector<Vec3>& axis, const std::vector<double>& bdm,
+                                      double pitch_mm);
+
+/// Share (0–1) of the axis length whose neighbour spacing lies within pitch·(1 ± tolerance); points
+/// without a neighbouring turn count as outside.
+double spacing_share_within(const std::vector<Vec3>& axis, const std::vector<double>& spacing,
+                            double pitch_mm, double tolerance);
+
+/// Smallest distance (mm) between two segments of the polyline that do not share a point, exact
+/// while below the longest segment's length and that length otherwise (+inf for fewer than three
+/// segments). Zero means the axis crosses itself.
+double min_nonadjacent_distance(const std::vector<Vec3>& axis);
+
+struct CoverageOptions {
+  double radius_mm = 12.0;  ///< a surface point is covered within this distance of an axis (0.6·W)
+  double min_boundary_mm = 10.0;  ///< only points with BDM above this count (W/2)
+  double resolution_mm = 1.0;     ///< faces are subdivided into sub-triangles of about this size
+  const std::vector<char>* face_mask = nullptr;  ///< restrict to faces with a non-zero flag
+};
+
+struct CoverageResult {
+  double eligible_area_mm2 = 0;  ///< area with BDM > min_boundary_mm
+  double covered_area_mm2 = 0;   ///< of that, the area within radius_mm of an axis
+  double share() const {
+    return eligible_area_mm2 > 0 ? covered_area_mm2 / eligible_area_mm2 : 1.0;
+  }
+};
+
+/// Area-weighted coverage of the surface by a set of axes, sampled at sub-triangle centroids.
+CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
+                        const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& options);
+
+/// Distance (mm) from a point to the closest point of a triangle.
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// Distance (mm) from each query point to the mesh surface, exact per triangle, with a k-d tree
+/// over face centroids to find the candidates.
+std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries);
+
+}  // namespace spiralcool

@@ -1,0 +1,378 @@
+#include "core/spiral.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/contours.h"
+#include "core/errors.h"
+
+namespace spiralcool {
+
+Vec3 barycentric_in_face(const Mesh& mesh, OpenMesh::FaceHandle f, const Vec3& p) {
+  const auto c = face_points(mesh, f);
+  // Ericson, Real-Time Collision Detection §3.4, then clamped onto the triangle.
+  const Vec3 v0 = c[1] - c[0], v1 = c[2] - c[0], v2 = p - c[0];
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1);
+  const double d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(den > 0)) return Vec3(1, 0, 0);
+  double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
+  Vec3 b(1.0 - b1 - b2, b1, b2);
+  b = b.cwiseMax(0.0);
+  return b / b.sum();
+}
+
+namespace {
+
+constexpr double kOnEdge = 1e-12;  // barycentric coordinate below which a point is on an edge
+
+/// Flattened face data and the dragging of §3.2.
+class Surface {
+ public:
+  Surface(const Mesh& mesh, const std::vector<double>& bdm, const std::vector<char>* mask)
+      : mesh_(mesh), bdm_(bdm), mask_(mask) {
+    const int nf = static_cast<int>(mesh.n_faces());
+    corners_.resize(nf);
+    across_.assign(nf, {-1, -1, -1});
+    for (auto f : mesh.faces()) {
+      int i = 0;
+      for (auto v : mesh.fv_range(f)) corners_[f.idx()][i++] = v.idx();
+    }
+    for (auto f : mesh.faces()) {
+      if (mask && !(*mask)[f.idx()]) continue;
+      for (auto h : mesh.fh_range(f)) {
+        const int a = mesh.from_vertex_handle(h).idx();
+        const int i = local(f.idx(), a);
+        auto g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+        if (g.is_valid() && (!mask || (*mask)[g.idx()])) across_[f.idx()][i] = g.idx();
+      }
+    }
+  }
+
+  const Vec3& point(int v) const { return mesh_.point(mesh_.vertex_handle(v)); }
+  int local(int f, int v) const {
+    const auto& c = corners_[f];
+    return c[0] == v ? 0 : (c[1] == v ? 1 : 2);
+  }
+  double value(int f, const Vec3& b) const {
+    const auto& c = corners_[f];
+    return b[0] * bdm_[c[0]] + b[1] * bdm_[c[1]] + b[2] * bdm_[c[2]];
+  }
+  double value(const SurfacePoint& p) const { return value(p.face, p.barycentric); }
+
+  struct Ghost {
+    bool found = false;
+    int edge = -1;  // local edge (edge, edge + 1)
+    double lambda = 0;
+    Vec3 position;
+    double score = 0;
+  };
+
+  /// Intersection of face f's edges with the plane through p spanned by the direction to the
+  /// dragger and the face normal, on the dragger's side (the ghost of §3.2).
+  Ghost ghost(int f, const Vec3& p, const Vec3& dragger) const {
+    const auto& c = corners_[f];
+    const Vec3 a = point(c[0]), b = point(c[1]), d = point(c[2]);
+    const Vec3 n = (b - a).cross(d - a);
+    const Vec3 dir = dragger - p;
+    const Vec3 m = dir.cross(n);
+    Ghost best;
+    const double eps = 1e-12 * dir.norm() * std::sqrt(n.norm());
+    if (m.squaredNorm() == 0.0) return best;
+    const Vec3 P[3] = {a, b, d};
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& u = P[i];
+      const Vec3& w = P[(i + 1) % 3];
+      const double su = m.dot(u - p), sw = m.dot(w - p);
+      if ((su > 0 && sw > 0) || (su < 0 && sw < 0) || su == sw) continue;
+      const double lambda = std::clamp(su / (su - sw), 0.0, 1.0);
+      const Vec3 q = u + lambda * (w - u);
+      const double score = (q - p).dot(dir);
+      if (score > eps && score > best.score) {
+        best.found = true;
+        best.edge = i;
+        best.lambda = lambda;
+        best.position = q;
+        best.score = score;
+      }
+    }
+    return best;
+  }
+
+  /// Faces that hold point p of face f besides f itself: the neighbour across the edge it lies on,
+  /// or the whole fan of the corner it sits at.
+  std::vector<int> faces_sharing(const SurfacePoint& p) const {
+    std::vector<int> out;
+    const auto& b = p.barycentric;
+    for (int i = 0; i < 3; ++i) {
+      if (b[i] >= 1.0 - kOnEdge) {
+        for (auto f : mesh_.vf_range(mesh_.vertex_handle(corners_[p.face][i])))
+          if (f.idx() != p.face && inside(f.idx())) out.push_back(f.idx());
+        return out;
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+      if (b[i] <= kOnEdge) {
+        const int g = across_[p.face][(i + 1) % 3];
+        if (g >= 0) out.push_back(g);
+      }
+    return out;
+  }
+
+  bool inside(int f) const { return !mask_ || (*mask_)[f]; }
+
+  /// Drags p across the surface towards `dragger` until the BDM reaches `target` (Eq. 6–8).
+  /// Returns false when the walk leaves the surface or runs out of steps; p is then the last
+  /// position reached.
+  bool drag(SurfacePoint& p, const Vec3& dragger, double target) const {
+    int previous = -1;
+    for (int step = 0; step < 4096; ++step) {
+      const double vp = value(p);
+      if (vp >= target) return true;
+      Ghost g = ghost(p.face, p.position, dragger);
+      if (!g.found) {
+        // The way to the dragger leaves this face through the edge or corner p lies on: go on in
+        // the face sharing p where the plane leads furthest.
+        int best_face = -1;
+        Ghost best;
+        for (int f : faces_sharing(p)) {
+          if (f == previous) continue;
+          Ghost h = ghost(f, p.position, dragger);
+          if (h.found && h.score > best.score) {
+            best = h;
+            best_face = f;
+          }
+        }
+        if (best_face < 0) return false;
+        previous = p.face;
+        p.face = best_face;
+        p.barycentric = barycentric_in_face(mesh_, mesh_.face_handle(best_face), p.position);
+        g = best;
+      }
+      const auto& c = corners_[p.face];
+      Vec3 bg = Vec3::Zero();
+      bg[g.edge] = 1.0 - g.lambda;
+      bg[(g.edge + 1) % 3] = g.lambda;
+      const double vg = value(p.face, bg);
+      if (vg > vp) {
+        const double t = (target - vp) / (vg - vp);  // Eq. 8
+        if (t <= 1.0) {
+          p.barycentric = (1.0 - t) * p.barycentric + t * bg;  // Eq. 6
+          p.position = (1.0 - t) * p.position + t * g.position;
+          return true;
+        }
+      }
+      // Not in this face: step onto the ghost's edge and into the face beyond it.
+      const int next = across_[p.face][g.edge];
+      p.barycentric = bg;
+      p.position = g.position;
+      if (next < 0) return false;
+      const int va = c[g.edge], vb = c[(g.edge + 1) % 3];
+      Vec3 bn = Vec3::Zero();
+      bn[local(next, va)] = 1.0 - g.lambda;
+      bn[local(next, vb)] = g.lambda;
+      previous = p.face;
+      p.face = next;
+      p.barycentric = bn;
+    }
+    return false;
+  }
+
+ private:
+  const Mesh& mesh_;
+  const std::vector<double>& bdm_;
+  const std::vector<char>* mask_;
+  std::vector<std::array<int, 3>> corners_;
+  std::vector<std::array<int, 3>> across_;  // face beyond local edge (i, i+1), or -1
+};
+
+/// A closed contour with cumulative arc length, for uniform sampling.
+struct Loop {
+  const ContourLoop* loop = nullptr;
+  std::vector<double> s;  // arc length at each point; s.back() = total length
+  double length() const { return s.back(); }
+};
+
+Loop make_loop(const ContourLoop& c) {
+  Loop l;
+  l.loop = &c;
+  const auto& p = c.points;
+  l.s.resize(p.size() + 1, 0.0);
+  for (size_t i = 0; i < p.size(); ++i)
+    l.s[i + 1] = l.s[i] + (p[(i + 1) % p.size()].position - p[i].position).norm();
+  return l;
+}
+
+/// The point at arc length u (taken modulo the length) as a surface point.
+SurfacePoint sample(const Mesh& mesh, const Loop& l, double u) {
+  const double len = l.length();
+  u = std::fmod(u, len);
+  if (u < 0) u += len;
+  const auto& p = l.loop->points;
+  size_t i = std::upper_bound(l.s.begin(), l.s.end(), u) - l.s.begin();
+  i = std::min(std::max<size_t>(i, 1), p.size()) - 1;
+  const double seg = l.s[i + 1] - l.s[i];
+  const double t = seg > 0 ? (u - l.s[i]) / seg : 0.0;
+  SurfacePoint sp;
+  sp.position = (1.0 - t) * p[i].position + t * p[(i + 1) % p.size()].position;
+  sp.face = p[i].face;  // the segment from point i to point i+1 lies in this face
+  sp.barycentric = barycentric_in_face(mesh, mesh.face_handle(sp.face), sp.position);
+  return sp;
+}
+
+/// Arc length of the point of the loop closest to q.
+double closest_arc_length(const Loop& l, const Vec3& q) {
+  const auto& p = l.loop->points;
+  double best = std::numeric_limits<double>::infinity(), best_u = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i].position;
+    const Vec3& b = p[(i + 1) % p.size()].position;
+    const Vec3 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + t * ab - q).squaredNorm();
+    if (d < best) {
+      best = d;
+      best_u = l.s[i] + t * (l.s[i + 1] - l.s[i]);
+    }
+  }
+  return best_u;
+}
+
+/// Tightest radius of the circle through points j−q, j, j+q of a turn, with q samples ≈ 30°: wide
+/// enough that the BDM's small ripples (a few hundredths of a mm) do not pass for curvature.
+double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to) {
+  const size_t n = to - from;
+  const size_t q = std::max<size_t>(1, n / 12);
+  double r_min = std::numeric_limits<double>::infinity();
+  for (size_t j = from + q; j + q < to; ++j) {
+    const Vec3 &a = pts[j - q].position, &b = pts[j].position, &c = pts[j + q].position;
+    const double area2 = (b - a).cross(c - a).norm();
+    if (area2 <= 0) continue;
+    r_min = std::min(r_min, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2.0 * area2));
+  }
+  return r_min;
+}
+
+}  // namespace
+
+SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o) {
+  if (!(o.pitch_mm > 0))
+    throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
+  if (bdm.size() != mesh.n_vertices())
+    throw InputError("spiral: the BDM has " + std::to_string(bdm.size()) + " values for " +
+                     std::to_string(mesh.n_vertices()) + " vertices");
+  const double W = o.pitch_mm;
+  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  const double l_avg = average_edge_length(mesh);
+
+  // The contour levels C_i = m + i·W that exist, each a single closed loop.
+  std::vector<ContourLevel> levels;
+  for (int i = 0;; ++i) {
+    ContourLevel level = contour(mesh, bdm, m + i * W, o.face_mask);
+    if (level.loops.empty()) break;
+    if (level.loops.size() > 1 || !level.loops[0].closed)
+      throw DesignError("the contour at boundary distance " + std::to_string(m + i * W) +
+                        " mm (level " + std::to_string(i) + ") has " +
+                        std::to_string(level.loops.size()) +
+                        " loops; a single spiral needs one loop per level");
+    levels.push_back(std::move(level));
+  }
+
+  SpiralResult r;
+  r.min_turn_radius_mm = std::numeric_limits<double>::infinity();
+  if (levels.empty()) {
+    r.end = SpiralEnd::kNoContour;
+    r.area_inside_mm2 = area_above(mesh, bdm, m, o.face_mask);
+    r.end_value_mm = m;
+    r.min_turn_radius_mm = 0;
+    return r;
+  }
+  std::vector<Loop> loops;
+  for (const auto& level : levels) loops.push_back(make_loop(level.loops[0]));
+
+  Surface surface(mesh, bdm, o.face_mask);
+  // s0: the inlet on C_0.
+  double u0 = 0;
+  {
+    const auto& pts = levels[0].loops[0].points;
+    if (o.start_near) {
+      u0 = closest_arc_length(loops[0], *o.start_near);
+    } else {
+      size_t best = 0;
+      for (size_t i = 1; i < pts.size(); ++i) {
+        const Vec3 &a = pts[i].position, &b = pts[best].position;
+        if (a.x() > b.x() ||
+            (a.x() == b.x() && (a.y() > b.y() || (a.y() == b.y() && a.z() > b.z()))))
+          best = i;
+      }
+      u0 = loops[0].s[best];
+    }
+  }
+
+  r.end = SpiralEnd::kInnermostContour;
+  for (size_t i = 0; i + 1 < loops.size(); ++i) {
+    const Loop& ci = loops[i];
+    const Loop& cn = loops[i + 1];
+    const SurfacePoint s0 = sample(mesh, ci, u0);
+    const double u0r = closest_arc_length(cn, s0.position);
+    const int n = std::max(o.min_samples_per_turn,
+                           static_cast<int>(std::ceil(ci.length() / std::max(l_avg, 1e-300))));
+    const size_t first = r.points.size();
+    for (int j = 0; j < n; ++j) {
+      SurfacePoint p = j == 0 ? s0 : sample(mesh, ci, u0 + ci.length() * j / n);
+      const SurfacePoint dragger = sample(mesh, cn, u0r + cn.length() * j / n);
+      const double target = m + (i + static_cast<double>(j) / n) * W;
+      if (!surface.drag(p, dragger.position, target)) ++r.drag_failures;
+      r.points.push_back(p);
+      r.bdm.push_back(j == 0 ? levels[i].value : surface.value(p));
+    }
+    const double radius = min_circle_radius(r.points, first, r.points.size());
+    if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
+      // Too tight to bend: drop this turn and end where it would have started.
+      r.points.resize(first);
+      r.bdm.resize(first);
+      r.end = SpiralEnd::kMinRadius;
+      r.points.push_back(s0);
+      r.bdm.push_back(levels[i].value);
+      r.end_value_mm = levels[i].value;
+      break;
+    }
+    r.turn_start.push_back(static_cast<int>(first));
+    r.min_turn_radius_mm = std::min(r.min_turn_radius_mm, radius);
+    u0 = u0r;
+    if (i + 2 == loops.size()) {
+      // The last contour: the spiral ends on it, where the next turn would have started.
+      r.points.push_back(sample(mesh, cn, u0r));
+      r.bdm.push_back(levels[i + 1].value);
+      r.end_value_mm = levels[i + 1].value;
+    }
+  }
+  if (loops.size() == 1) {
+    // Only C_0 exists: the surface holds no full turn; the axis is C_0 itself, once round.
+    const int n =
+        std::max(o.min_samples_per_turn,
+                 static_cast<int>(std::ceil(loops[0].length() / std::max(l_avg, 1e-300))));
+    r.turn_start.push_back(0);
+    for (int j = 0; j < n; ++j) {
+      r.points.push_back(sample(mesh, loops[0], u0 + loops[0].length() * j / n));
+      r.bdm.push_back(levels[0].value);
+    }
+    r.min_turn_radius_mm = min_circle_radius(r.points, 0, r.points.size());
+    r.end_value_mm = levels[0].value;
+    if (o.min_radius_mm > 0 && r.min_turn_radius_mm < o.min_radius_mm) {
+      r = SpiralResult();
+      r.end = SpiralEnd::kMinRadius;
+      r.end_value_mm = m;
+    }
+  }
+  if (!std::isfinite(r.min_turn_radius_mm)) r.min_turn_radius_mm = 0;
+  for (size_t i = 1; i < r.points.size(); ++i)
+    r.length_mm += (r.points[i].position - r.points[i - 1].position).norm();
+  r.area_inside_mm2 = area_above(mesh, bdm, r.end_value_mm, o.face_mask);
+  return r;
+}
+
+}  // namespace spiralcool

@@ -1,0 +1,70 @@
+#pragma once
+/// \file spiral.h
+/// One evenly spaced spiral on an ω-simple surface (paper §3): iso-contours of the
+/// boundary-distance map at m + i·W, linked turn by turn from the outside in by dragging samples
+/// across the triangles (§3.2), so that every spiral point lies on the mesh at BDM value m + (i +
+/// j/n)·W.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace spiralcool {
+
+/// A point on a mesh face: barycentric coordinates relative to the corners in mesh.fv_range order.
+struct SurfacePoint {
+  int face = -1;
+  Vec3 barycentric = Vec3::Zero();
+  Vec3 position = Vec3::Zero();  ///< the same point in space (mm)
+};
+
+struct SpiralOptions {
+  double pitch_mm = 20.0;   ///< W: distance between neighbouring turns (mm)
+  double margin_mm = -1.0;  ///< m: BDM value of the outermost turn (mm); negative = W / 2
+  double min_radius_mm =
+      0.0;  ///< stop before a turn whose radius of curvature falls below this (mm); 0 = no limit
+  int min_samples_per_turn = 72;  ///< n = max(this, |C_i| / l_avg) samples per turn (paper: 72)
+  std::optional<Vec3>
+      start_near;  ///< inlet: the point of the outermost contour nearest this; default: largest x
+  const std::vector<char>* face_mask = nullptr;  ///< restrict to faces with a non-zero flag
+};
+
+enum class SpiralEnd {
+  kNoContour,         ///< the surface is narrower than the margin: no turn at all
+  kInnermostContour,  ///< the next contour vanished
+  kMinRadius,         ///< the next turn would be tighter than min_radius_mm
+};
+
+struct SpiralResult {
+  std::vector<SurfacePoint> points;  ///< the axis from the outside in (inlet first)
+  std::vector<double> bdm;           ///< BDM value at each point (mm)
+  std::vector<int> turn_start;       ///< index in `points` of the first point of each turn
+  double length_mm = 0;              ///< polyline length
+  double end_value_mm = 0;           ///< BDM value where the spiral ends
+  double area_inside_mm2 = 0;        ///< area of the surface inside the last turn (BDM > end value)
+  double min_turn_radius_mm = 0;     ///< tightest radius of curvature over the turns kept
+  SpiralEnd end = SpiralEnd::kNoContour;
+  int drag_failures = 0;  ///< samples whose dragging could not reach its target (should be 0)
+  int turns() const { return static_cast<int>(turn_start.size()); }
+};
+
+/// Spiral between the iso-contours C_i = {BDM = m + i·W} of an ω-simple surface (§3.1–3.2).
+///
+/// Starting at s0 on C_0 and its closest point s0ʳ on C_1, both contours are sampled with n points
+/// each from those starts; sample j of C_i is dragged towards sample j of C_(i+1) until it reaches
+/// BDM m + (i + j/n)·W, each step inside one face along the plane through the point spanned by the
+/// direction to the dragger and the face normal (Eq. 6–8). Turn i+1 starts where turn i ends.
+///
+/// \param bdm per-vertex boundary distance (boundary_distance()).
+/// \throw InputError for a non-positive pitch or a field of the wrong size.
+/// \throw DesignError when a contour level has more than one loop (the surface is not ω-simple
+///        at these levels); the message names the level and the loop count.
+SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& options);
+
+/// Barycentric coordinates of p with respect to face f's corners (mesh.fv_range order), for a point
+/// on or very near the face; clamped to the triangle.
+Vec3 barycentric_in_face(const Mesh& mesh, OpenMesh::FaceHandle f, const Vec3& p);
+
+}  // namespace spiralcool
