@@ -31,6 +31,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(export)
 add_subdirectory(cli)
 
 if(SPIRALCOOL_TESTS)

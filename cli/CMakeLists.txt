@@ -1,1 +1,14 @@
-# filled in with the command-line tool
+add_library(spiralcool_cli
+  commands.h
+  commands.cpp
+)
+target_include_directories(spiralcool_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spiralcool_cli PUBLIC spiralcool_export CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_compile_definitions(spiralcool_cli PRIVATE SPIRALCOOL_VERSION="${PROJECT_VERSION}")
+target_compile_options(spiralcool_cli PRIVATE ${SPIRALCOOL_WARNINGS})
+
+add_executable(spiralcool main.cpp)
+target_link_libraries(spiralcool PRIVATE spiralcool_cli)
+target_compile_options(spiralcool PRIVATE ${SPIRALCOOL_WARNINGS})
+# The contract places the tool at build/spiralcool.
+set_target_properties(spiralcool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,6 +2,20 @@ add_library(spiralcool_core
   errors.h
   mesh.h
   mesh.cpp
+  mesh_io.h
+  mesh_io.cpp
+  shapes.h
+  shapes.cpp
+  boundary_distance.h
+  boundary_distance.cpp
+  contours.h
+  contours.cpp
+  spiral.h
+  spiral.cpp
+  axis_quality.h
+  axis_quality.cpp
+  surface_pipeline.h
+  surface_pipeline.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore)

@@ -1,0 +1,36 @@
+#pragma once
+/// \file commands.h
+/// The subcommands of `spiralcool`: each reads its inputs, calls the pipeline, writes its outputs
+/// all-or-nothing and returns the exit status of the contract (0 done, 1 a check failed).
+
+#include <string>
+
+namespace spiralcool::cli {
+
+struct CommonFlags {
+  bool quiet = false;
+};
+
+struct BdmFlags {
+  std::string surface;
+  std::string out;
+  int refine = 3;
+};
+
+struct SpiralFlags {
+  std::string surface;
+  std::string out;
+  double pitch_mm = 0;
+  double margin_mm = -1;  // negative: W / 2
+  std::string pattern = "spiral";
+  double min_radius_mm = 0;
+  int refine = 3;
+};
+
+int run_bdm(const BdmFlags& flags, const CommonFlags& common);
+int run_spiral(const SpiralFlags& flags, const CommonFlags& common);
+
+/// "spiralcool 0.1.0" and the versions of the libraries it was built with.
+std::string version_text();
+
+}  // namespace spiralcool::cli

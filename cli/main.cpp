@@ -1,0 +1,94 @@
+/// spiralcool: spiral conformal cooling channels, from working surface to axis (and, later, tube).
+/// main() parses, runs, and maps every outcome to the contract's exit status in one place.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/errors.h"
+#include "export/export_error.h"
+
+int main(int argc, char** argv) {
+  using namespace spiralcool;
+  CLI::App app{"spiralcool: spiral conformal cooling channels for injection molds (mm, degrees)"};
+  app.require_subcommand(0, 1);
+  cli::CommonFlags common;
+  bool show_version = false;
+  app.add_flag("--version", show_version, "print the version of spiralcool and its libraries");
+  app.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+
+  cli::BdmFlags bdm;
+  auto* bdm_cmd = app.add_subcommand("bdm", "boundary-distance map of an open working surface");
+  bdm_cmd
+      ->add_option("SURFACE", bdm.surface,
+                   "mesh file (OBJ, STL, PLY, OFF) or embedded surface 'dome'")
+      ->required();
+  bdm_cmd->add_option("--out", bdm.out, "CSV file to write: vertex,x,y,z,distance")->required();
+  bdm_cmd->add_option("--refine", bdm.refine, "virtual nodes per edge of the Dijkstra graph")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  bdm_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+
+  cli::SpiralFlags sp;
+  auto* sp_cmd = app.add_subcommand("spiral", "spiral channel axes on a given working surface");
+  sp_cmd
+      ->add_option("SURFACE", sp.surface,
+                   "mesh file (OBJ, STL, PLY, OFF) or embedded surface 'dome'")
+      ->required();
+  sp_cmd->add_option("--pitch", sp.pitch_mm, "W: distance between neighbouring turns, mm")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  sp_cmd->add_option("--out", sp.out, "output directory (axes.csv, regions.csv, report.json)")
+      ->required();
+  sp_cmd
+      ->add_option("--margin", sp.margin_mm,
+                   "m: boundary distance of the outermost turn, mm (default W/2)")
+      ->check(CLI::NonNegativeNumber);
+  sp_cmd->add_option("--pattern", sp.pattern, "spiral | fermat")->capture_default_str();
+  sp_cmd
+      ->add_option("--min-radius", sp.min_radius_mm,
+                   "end before a turn tighter than this radius, mm (0 = no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sp_cmd->add_option("--refine", sp.refine, "virtual nodes per edge of the Dijkstra graph")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  sp_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see spiralcool --help)\n";
+    return 2;
+  }
+  try {
+    if (show_version) {
+      std::cout << cli::version_text();
+      return 0;
+    }
+    if (*bdm_cmd) return cli::run_bdm(bdm, common);
+    if (*sp_cmd) return cli::run_spiral(sp, common);
+    std::cout << app.help();
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const DesignError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const ExportError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: internal: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return 3;
+  }
+}

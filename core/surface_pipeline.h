@@ -1,0 +1,74 @@
+#pragma once
+/// \file surface_pipeline.h
+/// The stages that run on one working surface, strung together: boundary-distance map, topology
+/// scan (ω-simple test), spiral, and the measures of the result. `spiralcool spiral` and later
+/// `spiralcool run` call this once per surface; the CLI only reads options and writes files.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/axis_quality.h"
+#include "core/boundary_distance.h"
+#include "core/contours.h"
+#include "core/mesh.h"
+#include "core/spiral.h"
+
+namespace spiralcool {
+
+struct SurfacePipelineOptions {
+  int refine = 3;                   ///< k of the BDM graph
+  SpiralOptions spiral;             ///< pitch, margin, minimum radius
+  double coverage_radius = 0.6;     ///< covered within this many pitches of an axis
+  double spacing_tolerance = 0.1;   ///< spacing check: within pitch·(1 ± this)…
+  double spacing_min_share = 0.95;  ///< …over at least this share of the length
+  double min_coverage = 0.9;        ///< coverage check: share of the area with BDM > W/2
+};
+
+/// One channel axis on the surface.
+struct ChannelAxis {
+  std::string id;            ///< "1", "2", … on a bare surface
+  int region = 1;            ///< region id (from 1) on its surface
+  std::vector<Vec3> points;  ///< inlet first (mm)
+  std::vector<double> bdm;   ///< BDM value at each point (mm)
+  double length_mm = 0;
+  int turns = 0;
+  double min_turn_radius_mm = 0;
+  double end_value_mm = 0;     ///< BDM where the spiral ends
+  double area_inside_mm2 = 0;  ///< area inside the last turn, left without channel
+  SpiralEnd end = SpiralEnd::kNoContour;
+  double spacing_share = 0;         ///< share of the length with neighbour spacing within tolerance
+  double min_self_distance_mm = 0;  ///< smallest distance between non-adjacent segments
+  int drag_failures = 0;
+};
+
+/// One verified property of the design, as listed in report.json's `checks`.
+struct Check {
+  std::string name;     ///< e.g. "omega_simple", "turn_spacing", "coverage"
+  double value = 0;     ///< what was measured
+  double limit = 0;     ///< the bound it is held to
+  std::string compare;  ///< ">=" or "<=": how value must relate to limit
+  bool pass = true;
+  std::string channel;  ///< the channel it applies to, empty for the whole surface
+};
+
+struct SurfaceDesign {
+  BoundaryDistanceResult bdm;
+  OmegaSimpleResult topology;    ///< Definition 5 at ω = W
+  std::vector<int> face_region;  ///< per face: region id from 1, 0 = not covered
+  std::vector<ChannelAxis> channels;
+  CoverageResult coverage;  ///< area with BDM > W/2 within coverage_radius·W of an axis
+  double area_mm2 = 0;
+  std::vector<Check> checks;                ///< every check, in a fixed order
+  std::map<std::string, double> timing_ms;  ///< wall time per stage
+};
+
+/// Runs the surface stages. A surface that is not ω-simple at ω = W gets its topology result and
+/// no channel (decomposition comes with a later stage).
+/// \throw InputError for a closed surface or invalid options.
+SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& options);
+
+/// Text for a SpiralEnd, as written in reports.
+const char* to_string(SpiralEnd end);
+
+}  // namespace spiralcool

@@ -1,0 +1,13 @@
+add_library(spiralcool_export
+  export_error.h
+  output_dir.h
+  output_dir.cpp
+  tables.h
+  tables.cpp
+  report.h
+  report.cpp
+)
+target_include_directories(spiralcool_export PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spiralcool_export PUBLIC spiralcool_core nlohmann_json::nlohmann_json)
+target_compile_definitions(spiralcool_export PRIVATE SPIRALCOOL_VERSION="${PROJECT_VERSION}")
+target_compile_options(spiralcool_export PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -1,0 +1,28 @@
+#pragma once
+/// \file tables.h
+/// The CSV files of the contract (bdm.csv, axes.csv, regions.csv): header row, commas, '.'
+/// decimals, 12 significant digits, rows in a fixed order.
+
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/surface_pipeline.h"
+
+namespace spiralcool {
+
+/// `vertex,x,y,z,distance`, one row per mesh vertex in order; `vertex` is the index in the input
+/// file (source_vertex, identity when empty).
+std::string bdm_csv(const Mesh& mesh, const std::vector<double>& distance,
+                    const std::vector<int>& source_vertex);
+
+/// `channel,point,x,y,z`: every axis, inlet first.
+std::string axes_csv(const std::vector<ChannelAxis>& channels);
+
+/// `surface,face,region` for every face of one surface.
+std::string regions_csv(const std::string& surface, const std::vector<int>& face_region);
+
+/// A number as written in every SpiralCool file: %.12g, "inf" for infinity.
+std::string format_number(double value);
+
+}  // namespace spiralcool
