@@ -131,6 +131,17 @@ Mesh make_disk(double radius_mm, const ShapeOptions& o) {
   return make_mesh(points, faces, "disk");
 }
 
+Mesh make_peanut(double radius_mm, double neck_ratio, const ShapeOptions& o) {
+  Mesh m = make_disk(radius_mm, o);
+  for (auto v : m.vertices()) {
+    Vec3 p = m.point(v);
+    const double u = p.x() / radius_mm;
+    p.y() *= neck_ratio + (1.0 - neck_ratio) * u * u;
+    m.set_point(v, p);
+  }
+  return m;
+}
+
 namespace {
 Mesh ellipsoid_cap(double a, double b, double c, const ShapeOptions& o, const char* name) {
   Random rnd(o.seed);

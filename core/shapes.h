@@ -34,6 +34,11 @@ Mesh make_square(double side_mm, const ShapeOptions& options = {});
 /// normal outwards: a helmet-like dome.
 Mesh make_dome(double a_mm, double b_mm, double c_mm, const ShapeOptions& options = {});
 
+/// A flat two-lobed "peanut": the disk of radius R whose y coordinates are scaled by
+/// s(x) = n + (1 − n)(x/R)², with n = neck_ratio, so its middle narrows to a neck of width 2·n·R.
+/// Its boundary-distance contours split in two above about n·R: a surface that is not ω-simple.
+Mesh make_peanut(double radius_mm, double neck_ratio, const ShapeOptions& options = {});
+
 /// The embedded default working surface: a helmet-like dome of 254.6 × 341.6 × 169.7 mm, about the
 /// paper's helmet (229.8 × 316.6 × 157.0 mm) grown by its channel depth l_m = 12.7 mm, with edges
 /// of about W/8 = 2.5 mm (≈ 53k triangles, the size of the paper's helmet mesh).

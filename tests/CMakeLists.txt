@@ -12,3 +12,16 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+if(SPIRALCOOL_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(surface_bench bench/surface_bench.cpp)
+  target_link_libraries(surface_bench PRIVATE spiralcool_core benchmark::benchmark)
+endif()
+
+add_executable(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")
+target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+add_dependencies(cli_tests spiralcool)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

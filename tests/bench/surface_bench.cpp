@@ -1,0 +1,70 @@
+// Speed of the surface stages on the embedded ~48k-triangle dome (W = 20 mm, k = 3), single thread.
+// Run: build/tests/surface_bench   (Release build; see docs/performance.md for the figures)
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "core/boundary_distance.h"
+#include "core/contours.h"
+#include "core/shapes.h"
+#include "core/spiral.h"
+
+using namespace spiralcool;
+
+namespace {
+
+const Mesh& dome() {
+  static const Mesh mesh = make_default_dome();
+  return mesh;
+}
+const std::vector<double>& dome_bdm() {
+  static const std::vector<double> d = boundary_distance(dome()).distance;
+  return d;
+}
+constexpr double kPitch = 20.0;
+
+void peak_rss(benchmark::State& state) {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  state.counters["peak_rss_MB"] = static_cast<double>(u.ru_maxrss) / 1024.0;
+  state.counters["faces"] = static_cast<double>(dome().n_faces());
+}
+
+void BM_BoundaryDistance(benchmark::State& state) {
+  BoundaryDistanceOptions o;
+  o.refine = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(boundary_distance(dome(), o));
+  peak_rss(state);
+}
+BENCHMARK(BM_BoundaryDistance)->Arg(3)->Unit(benchmark::kMillisecond);
+
+void BM_TopologyScan(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(omega_simple(dome(), dome_bdm(), kPitch));
+  peak_rss(state);
+}
+BENCHMARK(BM_TopologyScan)->Unit(benchmark::kMillisecond);
+
+void BM_Spiral(benchmark::State& state) {
+  SpiralOptions o;
+  o.pitch_mm = kPitch;
+  for (auto _ : state) benchmark::DoNotOptimize(spiral(dome(), dome_bdm(), o));
+  peak_rss(state);
+}
+BENCHMARK(BM_Spiral)->Unit(benchmark::kMillisecond);
+
+// The target: BDM + contours + spiral together.
+void BM_BdmContoursSpiral(benchmark::State& state) {
+  SpiralOptions o;
+  o.pitch_mm = kPitch;
+  for (auto _ : state) {
+    const auto bdm = boundary_distance(dome());
+    benchmark::DoNotOptimize(omega_simple(dome(), bdm.distance, kPitch));
+    benchmark::DoNotOptimize(spiral(dome(), bdm.distance, o));
+  }
+  peak_rss(state);
+}
+BENCHMARK(BM_BdmContoursSpiral)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

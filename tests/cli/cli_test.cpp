@@ -1,0 +1,246 @@
+// The spiralcool command as a user runs it: exit status, the one-line error, and what is (and is
+// not) left on disk.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/shapes.h"
+
+namespace fs = std::filesystem;
+using namespace spiralcool;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("spiralcool_cli_test_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Outcome run(const std::string& args) {
+  const fs::path err = scratch() / "stderr.txt";
+  const std::string cmd = std::string(SPIRALCOOL_EXE) + " " + args + " 2>" + err.string();
+  Outcome r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.err = slurp(err);
+  return r;
+}
+
+void write_obj(const Mesh& m, const fs::path& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  for (auto v : m.vertices()) {
+    const Vec3& p = m.point(v);
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  }
+  for (auto f : m.faces()) {
+    out << "f";
+    for (auto v : m.fv_range(f)) out << " " << v.idx() + 1;
+    out << "\n";
+  }
+}
+
+fs::path disk_obj() {
+  static const fs::path p = [] {
+    fs::path q = scratch() / "disk.obj";
+    write_obj(make_disk(60.0, {2.0, 0.3, 3}), q);
+    return q;
+  }();
+  return p;
+}
+
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+/// One line on stderr, starting with "error:", naming `what`.
+void expect_one_error_line(const Outcome& r, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+TEST(Cli, VersionNamesTheLibraries) {
+  const Outcome r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("spiralcool 0."), std::string::npos);
+  EXPECT_NE(r.out.find("OpenMesh 9"), std::string::npos);
+}
+
+TEST(Cli, SpiralWritesAxesRegionsAndReport) {
+  const fs::path out = scratch() / "spiral_ok";
+  const Outcome r = run("spiral " + disk_obj().string() + " --pitch 10 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string axes = slurp(out / "axes.csv");
+  EXPECT_EQ(axes.rfind("channel,point,x,y,z\n", 0), 0u);
+  EXPECT_GT(count_lines(axes), 100);
+  const std::string regions = slurp(out / "regions.csv");
+  EXPECT_EQ(regions.rfind("surface,face,region\n", 0), 0u);
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["inputs"]["pitch_mm"], 10.0);
+  EXPECT_EQ(report["inputs"]["margin_mm"], 5.0);
+  EXPECT_TRUE(report["topology"]["omega_simple"].get<bool>());
+  ASSERT_EQ(report["channels"].size(), 1u);
+  EXPECT_GT(report["coverage"]["surface"].get<double>(), 0.95);
+  EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
+  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  EXPECT_TRUE(report["timing_ms"].contains("boundary_distance"));
+  // Nothing but the three files, and no staging folder left beside them.
+  int files = 0;
+  for (auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
+  EXPECT_EQ(files, 3);
+  for (auto& e : fs::directory_iterator(scratch()))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+TEST(Cli, SameInputSameOutputByteForByte) {
+  const fs::path a = scratch() / "det_a", b = scratch() / "det_b";
+  ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + a.string()).status, 0);
+  ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + b.string()).status, 0);
+  EXPECT_EQ(slurp(a / "axes.csv"), slurp(b / "axes.csv"));
+  EXPECT_EQ(slurp(a / "regions.csv"), slurp(b / "regions.csv"));
+  // The report is identical but for the measured stage times.
+  auto ra = nlohmann::json::parse(slurp(a / "report.json"));
+  auto rb = nlohmann::json::parse(slurp(b / "report.json"));
+  ra.erase("timing_ms");
+  rb.erase("timing_ms");
+  EXPECT_EQ(ra.dump(), rb.dump());
+}
+
+TEST(Cli, BdmWritesOneRowPerVertexInInputOrder) {
+  const fs::path out = scratch() / "bdm.csv";
+  const Outcome r = run("bdm " + disk_obj().string() + " --out " + out.string() + " --refine 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Mesh disk = make_disk(60.0, {2.0, 0.3, 3});
+  std::istringstream in(slurp(out));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "vertex,x,y,z,distance");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    int v;
+    double x, y, z, d;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf", &v, &x, &y, &z, &d), 5) << line;
+    EXPECT_EQ(v, rows);
+    EXPECT_NEAR(x, disk.point(disk.vertex_handle(v)).x(), 1e-9);
+    EXPECT_NEAR(d, 60.0 - std::hypot(x, y), 0.02 * 60.0);
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(disk.n_vertices()));
+}
+
+TEST(Cli, NotOmegaSimpleEndsWithStatusOneAndNamesTheLevel) {
+  const fs::path surface = scratch() / "peanut.obj";
+  write_obj(make_peanut(100.0, 0.3, {2.0, 0.2, 5}), surface);
+  const fs::path out = scratch() / "peanut_out";
+  const Outcome r = run("spiral " + surface.string() + " --pitch 20 --out " + out.string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("not ω-simple"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("splits into 2 loops"), std::string::npos) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_FALSE(report["topology"]["omega_simple"].get<bool>());
+  EXPECT_EQ(report["topology"]["first_split"]["loops"], 2);
+  EXPECT_EQ(report["topology"]["first_split"]["level"], 2);
+  EXPECT_TRUE(report["channels"].empty());
+}
+
+TEST(Cli, MissingFileIsAnInputError) {
+  const fs::path out = scratch() / "missing_out";
+  expect_one_error_line(run("spiral /nonexistent/part.stl --pitch 10 --out " + out.string()),
+                        "/nonexistent/part.stl");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, ClosedSurfaceIsAnInputError) {
+  const fs::path surface = scratch() / "tet.obj";
+  std::ofstream(surface)
+      << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  const fs::path out = scratch() / "closed_out";
+  expect_one_error_line(run("spiral " + surface.string() + " --pitch 10 --out " + out.string()),
+                        "closed");
+  EXPECT_FALSE(fs::exists(out));
+  expect_one_error_line(
+      run("bdm " + surface.string() + " --out " + (scratch() / "closed.csv").string()), "closed");
+  EXPECT_FALSE(fs::exists(scratch() / "closed.csv"));
+}
+
+TEST(Cli, NanCoordinateIsAnInputError) {
+  const fs::path surface = scratch() / "nan.obj";
+  std::ofstream(surface) << "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n";
+  expect_one_error_line(
+      run("spiral " + surface.string() + " --pitch 10 --out " + (scratch() / "nan_out").string()),
+      surface.string());
+}
+
+TEST(Cli, NonManifoldSurfaceIsAnInputError) {
+  const fs::path surface = scratch() / "fin.obj";
+  std::ofstream(surface)
+      << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n";
+  expect_one_error_line(
+      run("spiral " + surface.string() + " --pitch 10 --out " + (scratch() / "fin_out").string()),
+      "manifold");
+}
+
+TEST(Cli, BadOptionsAreUsageErrors) {
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch 0 --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch -3 --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --out x"), "--pitch");
+  expect_one_error_line(
+      run("spiral " + disk_obj().string() + " --pitch 10 --out x --pattern fermat"), "fermat");
+  expect_one_error_line(run("bdm " + disk_obj().string() + " --out x.csv --refine 100"),
+                        "--refine");
+  expect_one_error_line(run("frobnicate"), "frobnicate");
+  EXPECT_FALSE(fs::exists("x"));
+}
+
+TEST(Cli, NeverReplacesTheDirectoryHoldingTheInput) {
+  const fs::path dir = scratch() / "holds_input";
+  fs::create_directories(dir);
+  fs::copy_file(disk_obj(), dir / "disk.obj", fs::copy_options::overwrite_existing);
+  expect_one_error_line(
+      run("spiral " + (dir / "disk.obj").string() + " --pitch 10 --out " + dir.string()), "input");
+  EXPECT_TRUE(fs::exists(dir / "disk.obj"));
+  expect_one_error_line(
+      run("bdm " + (dir / "disk.obj").string() + " --out " + (dir / "disk.obj").string()), "input");
+  EXPECT_EQ(slurp(dir / "disk.obj"), slurp(disk_obj()));
+}
+
+TEST(Cli, ReplacesAnOlderResultWhole) {
+  const fs::path out = scratch() / "replace";
+  fs::create_directories(out);
+  std::ofstream(out / "stale.txt") << "old";
+  ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + out.string()).status, 0);
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+}
