@@ -110,6 +110,28 @@ TEST(BoundaryDistance, ErrorFallsAsKGrows) {
   EXPECT_LT(e6, e3);
 }
 
+TEST(BoundaryDistance, ErrorFallsAsResolutionAndKGrowTogether) {
+  // A graph metric with a fixed k is scale-invariant: on a flat patch its relative error depends on
+  // the directions the refined triangle offers, not on their size (measured: 0.44–0.51 % at k = 3
+  // for edges from 8 to 1 mm). What converges to the geodesic distance is the sequence with k
+  // growing as the triangles shrink.
+  const std::pair<double, int> steps[] = {{8.0, 1}, {4.0, 3}, {2.0, 6}};
+  double previous = 1.0;
+  for (const auto& [edge, k] : steps) {
+    Mesh hemi = make_hemisphere(100.0, {edge, 0.3, 29});
+    const double e = mean_relative_error(hemi, k, hemisphere_exact);
+    EXPECT_LT(e, 0.7 * previous) << "edge " << edge << ", k " << k;
+    previous = e;
+  }
+}
+
+TEST(BoundaryDistance, ErrorAtK3StaysBelowOnePercentAtEveryResolution) {
+  for (double edge : {8.0, 4.0, 2.0}) {
+    Mesh hemi = make_hemisphere(100.0, {edge, 0.3, 29});
+    EXPECT_LT(mean_relative_error(hemi, 3, hemisphere_exact), 0.01) << "edge " << edge;
+  }
+}
+
 TEST(BoundaryDistance, FaceMaskMeasuresFromTheSubsetBoundary) {
   // Keep only the faces of the disk within r < 50: the BDM becomes about 50 − r.
   Mesh disk = make_disk(100.0, {2.0, 0.2, 31});
