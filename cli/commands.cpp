@@ -79,8 +79,9 @@ int run_bdm(const BdmFlags& f, const CommonFlags& common) {
   Progress progress(common.quiet);
   progress.say("reading " + f.surface);
   LoadedSurface s = load_surface(f.surface);
-  for (const auto& w : s.read.repairs.warnings)
-    std::cerr << "warning: " << f.surface << ": " << w << "\n";
+  if (!common.quiet)
+    for (const auto& w : s.read.repairs.warnings)
+      std::cerr << "warning: " << f.surface << ": " << w << "\n";
   progress.say("boundary distance, k = " + std::to_string(f.refine));
   BoundaryDistanceOptions o;
   o.refine = f.refine;
@@ -108,8 +109,9 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
 
   progress.say("reading " + f.surface);
   LoadedSurface s = load_surface(f.surface);
-  for (const auto& w : s.read.repairs.warnings)
-    std::cerr << "warning: " << f.surface << ": " << w << "\n";
+  if (!common.quiet)
+    for (const auto& w : s.read.repairs.warnings)
+      std::cerr << "warning: " << f.surface << ": " << w << "\n";
 
   SurfacePipelineOptions o;
   o.refine = f.refine;
