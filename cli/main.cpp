@@ -3,11 +3,35 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "core/errors.h"
 #include "export/export_error.h"
+
+namespace {
+/// A length in mm: a finite number, > 0 or ≥ 0. ("inf" and "nan" parse as doubles but mean nothing
+/// in millimetres, and CLI11's own range checks print the whole double range.)
+CLI::Validator length_mm(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](std::string& text) {
+        double v = 0;
+        size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(v))
+          return "'" + text + "' is not a finite number of millimetres";
+        if (zero_allowed ? v < 0 : v <= 0)
+          return text + " mm: must be " + (zero_allowed ? ">= 0" : "> 0");
+        return std::string();
+      },
+      zero_allowed ? "MM>=0" : "MM>0");
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace spiralcool;
@@ -18,43 +42,39 @@ int main(int argc, char** argv) {
   app.add_flag("--version", show_version, "print the version of spiralcool and its libraries");
   app.add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
+  // What every surface command takes: the surface, the BDM's refinement, and --quiet.
+  auto add_surface_flags = [&common](CLI::App* cmd, std::string& surface, int& refine) {
+    cmd->add_option("SURFACE", surface, "mesh file (OBJ, STL, PLY, OFF) or embedded surface 'dome'")
+        ->required();
+    cmd->add_option("--refine", refine, "virtual nodes per edge of the Dijkstra graph")
+        ->check(CLI::Range(0, 64))
+        ->capture_default_str();
+    cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+  };
+
   cli::BdmFlags bdm;
   auto* bdm_cmd = app.add_subcommand("bdm", "boundary-distance map of an open working surface");
-  bdm_cmd
-      ->add_option("SURFACE", bdm.surface,
-                   "mesh file (OBJ, STL, PLY, OFF) or embedded surface 'dome'")
-      ->required();
+  add_surface_flags(bdm_cmd, bdm.surface, bdm.refine);
   bdm_cmd->add_option("--out", bdm.out, "CSV file to write: vertex,x,y,z,distance")->required();
-  bdm_cmd->add_option("--refine", bdm.refine, "virtual nodes per edge of the Dijkstra graph")
-      ->check(CLI::Range(0, 64))
-      ->capture_default_str();
-  bdm_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
   cli::SpiralFlags sp;
   auto* sp_cmd = app.add_subcommand("spiral", "spiral channel axes on a given working surface");
-  sp_cmd
-      ->add_option("SURFACE", sp.surface,
-                   "mesh file (OBJ, STL, PLY, OFF) or embedded surface 'dome'")
-      ->required();
+  add_surface_flags(sp_cmd, sp.surface, sp.refine);
   sp_cmd->add_option("--pitch", sp.pitch_mm, "W: distance between neighbouring turns, mm")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(length_mm(false));
   sp_cmd->add_option("--out", sp.out, "output directory (axes.csv, regions.csv, report.json)")
       ->required();
   sp_cmd
       ->add_option("--margin", sp.margin_mm,
                    "m: boundary distance of the outermost turn, mm (default W/2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(length_mm(true));
   sp_cmd->add_option("--pattern", sp.pattern, "spiral | fermat")->capture_default_str();
   sp_cmd
       ->add_option("--min-radius", sp.min_radius_mm,
                    "end before a turn tighter than this radius, mm (0 = no limit)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(length_mm(true))
       ->capture_default_str();
-  sp_cmd->add_option("--refine", sp.refine, "virtual nodes per edge of the Dijkstra graph")
-      ->check(CLI::Range(0, 64))
-      ->capture_default_str();
-  sp_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
   try {
     app.parse(argc, argv);

@@ -216,6 +216,11 @@ TEST(Cli, BadOptionsAreUsageErrors) {
   expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch 0 --out x"), "--pitch");
   expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch -3 --out x"), "--pitch");
   expect_one_error_line(run("spiral " + disk_obj().string() + " --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch inf --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch nan --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch 10mm --out x"), "--pitch");
+  expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch 10 --margin -1 --out x"),
+                        "--margin");
   expect_one_error_line(
       run("spiral " + disk_obj().string() + " --pitch 10 --out x --pattern fermat"), "fermat");
   expect_one_error_line(run("bdm " + disk_obj().string() + " --out x.csv --refine 100"),
