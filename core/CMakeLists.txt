@@ -16,6 +16,10 @@ add_library(spiralcool_core
   axis_quality.cpp
   surface_pipeline.h
   surface_pipeline.cpp
+  submesh.h
+  submesh.cpp
+  decomposition.h
+  decomposition.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore)

@@ -165,22 +165,70 @@ int contour_loop_count(const Mesh& mesh, const std::vector<double>& field, doubl
   return loops;
 }
 
+int SuperlevelPieces::count_at_least(double level, double height) const {
+  int n = 0;
+  for (double p : peak) n += p >= level + height;
+  return n;
+}
+
+SuperlevelPieces superlevel_pieces(const Mesh& mesh, const std::vector<double>& field, double level,
+                                   const std::vector<char>* face_mask) {
+  SuperlevelPieces s;
+  const int nv = static_cast<int>(mesh.n_vertices());
+  s.piece.assign(nv, -1);
+  // With a mask, only vertices of inside faces take part, joined by edges of inside faces.
+  std::vector<char> member(nv, face_mask ? 0 : 1);
+  if (face_mask)
+    for (auto f : mesh.faces())
+      if ((*face_mask)[f.idx()])
+        for (auto v : mesh.fv_range(f)) member[v.idx()] = 1;
+  auto edge_inside = [&](OpenMesh::HalfedgeHandle h) {
+    if (!face_mask) return true;
+    auto f = mesh.face_handle(h), g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+    return (f.is_valid() && (*face_mask)[f.idx()]) || (g.is_valid() && (*face_mask)[g.idx()]);
+  };
+  std::vector<int> stack;
+  for (int v0 = 0; v0 < nv; ++v0) {
+    if (!member[v0] || !(field[v0] > level) || s.piece[v0] >= 0) continue;
+    const int id = s.count();
+    s.peak.push_back(field[v0]);
+    s.piece[v0] = id;
+    stack.assign(1, v0);
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      s.peak[id] = std::max(s.peak[id], field[u]);
+      for (auto h : mesh.voh_range(mesh.vertex_handle(u))) {
+        const int w = mesh.to_vertex_handle(h).idx();
+        if (member[w] && field[w] > level && s.piece[w] < 0 && edge_inside(h)) {
+          s.piece[w] = id;
+          stack.push_back(w);
+        }
+      }
+    }
+  }
+  return s;
+}
+
 OmegaSimpleResult omega_simple(const Mesh& mesh, const std::vector<double>& field, double omega,
-                               double offset, const std::vector<char>* face_mask) {
-  if (!(omega > 0))
+                               const OmegaSimpleOptions& o) {
+  if (!(omega > 0) || !std::isfinite(omega))
     throw InputError("omega_simple: level spacing " + std::to_string(omega) + " mm; must be > 0");
   double max_value = -std::numeric_limits<double>::infinity();
   for (auto f : mesh.faces()) {
-    if (face_mask && !(*face_mask)[f.idx()]) continue;
+    if (o.face_mask && !(*o.face_mask)[f.idx()]) continue;
     for (auto v : mesh.fv_range(f))
       if (std::isfinite(field[v.idx()])) max_value = std::max(max_value, field[v.idx()]);
   }
   OmegaSimpleResult r;
-  for (int i = 1; offset + i * omega < max_value; ++i) {
-    const double value = offset + i * omega;
-    const int loops = contour_loop_count(mesh, field, value, face_mask);
+  // With an offset the first level is the offset itself (the spiral's outermost contour).
+  for (int i = o.offset > 0 ? 0 : 1; o.offset + i * omega < max_value; ++i) {
+    const double value = o.offset + i * omega;
+    const int loops = o.min_height_mm > 0 ? superlevel_pieces(mesh, field, value, o.face_mask)
+                                                .count_at_least(value, o.min_height_mm)
+                                          : contour_loop_count(mesh, field, value, o.face_mask);
     ++r.levels_checked;
-    if (loops > 1 && r.simple) {
+    if (loops > 1) {
       r.simple = false;
       r.first_split_level = i;
       r.first_split_value = value;

@@ -46,6 +46,18 @@ ContourLevel contour(const Mesh& mesh, const std::vector<double>& field, double 
 int contour_loop_count(const Mesh& mesh, const std::vector<double>& field, double value,
                        const std::vector<char>* face_mask = nullptr);
 
+/// The connected pieces of the superlevel set {field > level}: vertices above the level joined by
+/// edges (the seeds and clusters of §4.2), with the highest value of each piece.
+struct SuperlevelPieces {
+  std::vector<int> piece;    ///< per vertex: piece id from 0, or -1 at or below the level
+  std::vector<double> peak;  ///< per piece: its largest field value
+  int count() const { return static_cast<int>(peak.size()); }
+  /// Pieces whose peak rises at least `height` above `level`.
+  int count_at_least(double level, double height) const;
+};
+SuperlevelPieces superlevel_pieces(const Mesh& mesh, const std::vector<double>& field, double level,
+                                   const std::vector<char>* face_mask = nullptr);
+
 struct OmegaSimpleResult {
   bool simple = true;      ///< every level i·ω (+ offset) below the maximum has exactly one loop
   int levels_checked = 0;  ///< number of levels that exist (value below the field's maximum)
@@ -54,10 +66,21 @@ struct OmegaSimpleResult {
   int loops_at_split = 0;        ///< how many loops that level has
 };
 
-/// Definition 5: checks the levels offset + i·ω, i = 1, 2, … while below the field's maximum.
+struct OmegaSimpleOptions {
+  double offset = 0.0;  ///< levels at offset + i·ω, from i = 0 when offset > 0 (else from i = 1)
+  /// 0: Definition 5 as written, every loop counts. Above 0: a level counts the pieces of
+  /// {field > level} whose peak rises at least this high above it, so that the ripples of a
+  /// discrete BDM along a ridge that happens to sit on a level (a dozen islands a few tenths of a
+  /// mm high) do not pass for a split. On a disk each piece is bounded by one loop.
+  double min_height_mm = 0.0;
+  const std::vector<char>* face_mask = nullptr;  ///< restrict to faces with a non-zero flag
+};
+
+/// Definition 5: checks the levels i·ω, i = 1, 2, … (or offset + i·ω, i = 0, 1, …) while below the
+/// field's maximum.
 /// \throw InputError when omega is not positive.
 OmegaSimpleResult omega_simple(const Mesh& mesh, const std::vector<double>& field, double omega,
-                               double offset = 0.0, const std::vector<char>* face_mask = nullptr);
+                               const OmegaSimpleOptions& options = {});
 
 /// Area (mm²) of the part of the surface where the piecewise-linear field exceeds `value`, exact
 /// for the linear interpolation of Definition 4.

@@ -15,7 +15,8 @@ class Error : public std::runtime_error {
 };
 
 /// The input cannot be used as given: unreadable file, invalid mesh, bad option value. The message
-/// names the file (or option) and what is wrong, with the found and the allowed value where one exists.
+/// names the file (or option) and what is wrong, with the found and the allowed value where one
+/// exists.
 class InputError : public Error {
  public:
   using Error::Error;

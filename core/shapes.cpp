@@ -1,5 +1,7 @@
 #include "core/shapes.h"
 
+#include "core/submesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -142,6 +144,134 @@ Mesh make_peanut(double radius_mm, double neck_ratio, const ShapeOptions& o) {
   return m;
 }
 
+Mesh make_trefoil(double radius_mm, double neck_ratio, const ShapeOptions& o) {
+  Mesh m = make_disk(radius_mm, o);
+  for (auto v : m.vertices()) {
+    Vec3 p = m.point(v);
+    const double phi = std::atan2(p.y(), p.x());
+    const double scale = neck_ratio + (1.0 - neck_ratio) * 0.5 * (1.0 + std::cos(3.0 * phi));
+    m.set_point(v, Vec3(p.x() * scale, p.y() * scale, 0.0));
+  }
+  return m;
+}
+
+Mesh make_annulus(double outer_mm, double inner_mm, const ShapeOptions& o) {
+  // A disk whose rings fall on inner_mm, without the faces inside it: the faces between two rings
+  // have their centres strictly between them, so the cut follows a ring.
+  const int rings = std::max(2, static_cast<int>(std::lround(outer_mm / o.edge_mm)));
+  const double h = outer_mm / rings;
+  const double cut = h * std::max(1L, std::lround(inner_mm / h));
+  Mesh disk = make_disk(outer_mm, o);
+  std::vector<int> keep;
+  for (auto f : disk.faces()) {
+    const auto p = face_points(disk, f);
+    if (((p[0] + p[1] + p[2]) / 3.0).head<2>().norm() > cut) keep.push_back(f.idx());
+  }
+  return extract_submesh(disk, keep).mesh;
+}
+
+namespace {
+/// A grid of nx × ny cells of size h from (x0, y0), each split by a random diagonal, interior
+/// vertices jittered; only the cells with keep[j·nx + i] become faces; unused vertices are dropped
+/// (the others keep their order).
+Mesh grid_cells(double x0, double y0, double h, int nx, int ny, const ShapeOptions& o,
+                const std::vector<char>& keep) {
+  Random rnd(o.seed);
+  std::vector<Vec3> points;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      double x = x0 + i * h, y = y0 + j * h;
+      if (i > 0 && i < nx && j > 0 && j < ny) {
+        x += o.jitter * h * rnd.symmetric();
+        y += o.jitter * h * rnd.symmetric();
+      }
+      points.emplace_back(x, y, 0.0);
+    }
+  std::vector<Face> faces;
+  auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const bool flip = rnd.uniform() < 0.5;
+      if (!keep[j * nx + i]) continue;
+      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (flip) {
+        faces.push_back({a, b, c});
+        faces.push_back({a, c, d});
+      } else {
+        faces.push_back({a, b, d});
+        faces.push_back({b, c, d});
+      }
+    }
+  std::vector<int> index(points.size(), -1);
+  for (const auto& f : faces)
+    for (int v : f) index[v] = 0;
+  std::vector<Vec3> kept;
+  for (size_t v = 0; v < points.size(); ++v)
+    if (index[v] == 0) {
+      index[v] = static_cast<int>(kept.size());
+      kept.push_back(points[v]);
+    }
+  for (auto& f : faces)
+    for (int& v : f) v = index[v];
+  return make_mesh(kept, faces, "grid");
+}
+}  // namespace
+
+Mesh make_grid_region(double x0, double y0, double x1, double y1,
+                      const std::function<bool(double, double)>& inside, const ShapeOptions& o) {
+  const int nx = std::max(2, static_cast<int>(std::lround((x1 - x0) / o.edge_mm)));
+  const double h = (x1 - x0) / nx;
+  const int ny = std::max(2, static_cast<int>(std::lround((y1 - y0) / h)));
+  std::vector<char> keep(nx * ny, 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) keep[j * nx + i] = inside(x0 + (i + 0.5) * h, y0 + (j + 0.5) * h);
+  // Two kept cells meeting only at a corner would pinch the surface there: keep the other two.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int j = 1; j < ny; ++j)
+      for (int i = 1; i < nx; ++i) {
+        char& a = keep[(j - 1) * nx + i - 1];
+        char& b = keep[(j - 1) * nx + i];
+        char& c = keep[j * nx + i - 1];
+        char& d = keep[j * nx + i];
+        if (a == d && b == c && a != b) {
+          a = b = c = d = 1;
+          changed = true;
+        }
+      }
+  }
+  return grid_cells(x0, y0, h, nx, ny, o, keep);
+}
+
+Mesh make_l_shape(double side_mm, const ShapeOptions& o) {
+  const double half = 0.5 * side_mm;
+  return make_grid_region(
+      0, 0, side_mm, side_mm, [half](double x, double y) { return x < half || y < half; }, o);
+}
+
+Mesh make_plate_with_holes(double side_mm, const std::vector<Hole>& holes, const ShapeOptions& o) {
+  return make_grid_region(
+      0, 0, side_mm, side_mm,
+      [&holes](double x, double y) {
+        for (const Hole& h : holes)
+          if (std::hypot(x - h.x_mm, y - h.y_mm) < h.radius_mm) return false;
+        return true;
+      },
+      o);
+}
+
+Mesh make_dumbbell(double lobe_mm, double half_distance_mm, double neck_mm, const ShapeOptions& o) {
+  const double x1 = half_distance_mm + lobe_mm;
+  return make_grid_region(
+      -x1, -lobe_mm, x1, lobe_mm,
+      [=](double x, double y) {
+        return std::hypot(x - half_distance_mm, y) < lobe_mm ||
+               std::hypot(x + half_distance_mm, y) < lobe_mm ||
+               (std::abs(x) < half_distance_mm && std::abs(y) < 0.5 * neck_mm);
+      },
+      o);
+}
+
 namespace {
 Mesh ellipsoid_cap(double a, double b, double c, const ShapeOptions& o, const char* name) {
   Random rnd(o.seed);
@@ -191,33 +321,8 @@ Mesh make_default_dome() {
 }
 
 Mesh make_square(double side_mm, const ShapeOptions& o) {
-  Random rnd(o.seed);
-  const int n = std::max(2, static_cast<int>(std::lround(side_mm / o.edge_mm)));
-  const double h = side_mm / n;
-  std::vector<Vec3> points;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      double x = i * h, y = j * h;
-      if (i > 0 && i < n && j > 0 && j < n) {
-        x += o.jitter * h * rnd.symmetric();
-        y += o.jitter * h * rnd.symmetric();
-      }
-      points.emplace_back(x, y, 0.0);
-    }
-  std::vector<Face> faces;
-  auto id = [n](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if (rnd.uniform() < 0.5) {
-        faces.push_back({a, b, c});
-        faces.push_back({a, c, d});
-      } else {
-        faces.push_back({a, b, d});
-        faces.push_back({b, c, d});
-      }
-    }
-  return make_mesh(points, faces, "square");
+  return make_grid_region(
+      0, 0, side_mm, side_mm, [](double, double) { return true; }, o);
 }
 
 }  // namespace spiralcool

@@ -8,6 +8,7 @@ add_executable(core_tests
   core/boundary_distance_test.cpp
   core/contours_test.cpp
   core/spiral_test.cpp
+  core/decomposition_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -151,7 +151,9 @@ TEST(BoundaryDistance, FaceMaskMeasuresFromTheSubsetBoundary) {
   EXPECT_NEAR(bdm.distance[centre], 50.0, 2.5);
   EXPECT_NEAR(bdm.max_distance, 50.0, 2.5);
   for (auto v : disk.vertices())
-    if (disk.point(v).head<2>().norm() > 55.0) EXPECT_TRUE(std::isinf(bdm.distance[v.idx()]));
+    if (disk.point(v).head<2>().norm() > 55.0) {
+      EXPECT_TRUE(std::isinf(bdm.distance[v.idx()]));
+    }
 }
 
 TEST(BoundaryDistance, ClosedSurfaceHasNoBoundary) {

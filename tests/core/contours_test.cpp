@@ -67,7 +67,9 @@ TEST(Contours, VerticesExactlyOnTheLevelGiveNoGapsAndNoDuplicates) {
     const Vec3& p = loop.points[i].position;
     EXPECT_EQ(p.x(), 50.0);
     EXPECT_TRUE(seen.insert({p.x(), p.y()}).second) << "duplicate point " << i;
-    if (i > 0) EXPECT_NEAR((p - loop.points[i - 1].position).norm(), 5.0, 1e-9) << "gap at " << i;
+    if (i > 0) {
+      EXPECT_NEAR((p - loop.points[i - 1].position).norm(), 5.0, 1e-9) << "gap at " << i;
+    }
   }
   EXPECT_NEAR(loop.length(), 100.0, 1e-9);
 }

@@ -44,7 +44,9 @@ void expect_quality(const Mesh& mesh, double pitch, const char* name) {
     for (auto vh : mesh.fv_range(mesh.face_handle(p.face)))
       v += p.barycentric[c++] * bdm.distance[vh.idx()];
     EXPECT_NEAR(v, s.bdm[i], 1e-9 * size) << name << " point " << i;
-    if (i > 0) EXPECT_GE(s.bdm[i], s.bdm[i - 1] - 1e-9) << name << " point " << i;
+    if (i > 0) {
+      EXPECT_GE(s.bdm[i], s.bdm[i - 1] - 1e-9) << name << " point " << i;
+    }
   }
 
   // Neighbouring turns W apart (±10 %) over at least 95 % of the length.
