@@ -118,7 +118,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   o.spiral.pitch_mm = f.pitch_mm;
   o.spiral.margin_mm = f.margin_mm;
   o.spiral.min_radius_mm = f.min_radius_mm;
-  progress.say("boundary distance, topology and spiral");
+  progress.say("boundary distance, decomposition and spirals");
   SurfaceDesign d;
   try {
     d = design_surface(s.read.mesh, o);
@@ -143,15 +143,6 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   out.commit();
   progress.say("wrote " + f.out);
 
-  if (!d.topology.simple) {
-    std::cerr << "spiralcool: " << f.surface
-              << ": not ω-simple at ω = " << format_number(f.pitch_mm)
-              << " mm: the contour at boundary distance "
-              << format_number(d.topology.first_split_value) << " mm (level "
-              << d.topology.first_split_level << ") splits into " << d.topology.loops_at_split
-              << " loops; no channel written (see " << f.out << "/report.json)\n";
-    return 1;
-  }
   if (!all_checks_pass(d)) {
     for (const auto& c : d.checks)
       if (!c.pass)

@@ -90,26 +90,47 @@ std::vector<double> neighbour_spacing(const std::vector<Vec3>& axis, const std::
   std::vector<double> spacing(axis.size(), std::numeric_limits<double>::infinity());
   std::vector<std::pair<unsigned, double>> hits;
   const double radius = 1.5 * pitch_mm;
+  // Across the channel: within about 6° of the normal plane of the axis at the point.
+  const double max_along = 0.1;
   for (size_t i = 0; i < axis.size(); ++i) {
+    const Vec3 t = (axis[std::min(i + 1, axis.size() - 1)] - axis[i > 0 ? i - 1 : 0]).normalized();
     hits.clear();
     tree.radiusSearch(axis[i].data(), radius * radius, hits, nanoflann::SearchParams(10, 0, false));
-    for (const auto& [j, d2] : hits)
-      if (std::abs(value[j] - bdm[i]) >= 0.5 * pitch_mm)
-        spacing[i] = std::min(spacing[i], std::sqrt(d2));
+    for (const auto& [j, d2] : hits) {
+      const double db = std::abs(value[j] - bdm[i]);
+      if (db < 0.5 * pitch_mm || db > 1.5 * pitch_mm) continue;
+      const double d = std::sqrt(d2);
+      if (std::abs((cloud.pts[j] - axis[i]).dot(t)) > max_along * d) continue;
+      spacing[i] = std::min(spacing[i], d);
+    }
   }
   return spacing;
 }
 
 double spacing_share_within(const std::vector<Vec3>& axis, const std::vector<double>& spacing,
                             double pitch_mm, double tolerance) {
+  // Only the length that has a neighbouring turn can be evenly or unevenly spaced; a single lane
+  // (the outer half of a first turn with nothing beyond it, say) is neither, and gaps show in the
+  // coverage instead.
   double total = 0, good = 0;
+  auto has = [&](size_t i) { return std::isfinite(spacing[i]) ? 1.0 : 0.0; };
   auto ok = [&](size_t i) { return std::abs(spacing[i] - pitch_mm) <= tolerance * pitch_mm; };
   for (size_t i = 0; i + 1 < axis.size(); ++i) {
     const double len = (axis[i + 1] - axis[i]).norm();
-    total += len;
+    total += 0.5 * len * (has(i) + has(i + 1));
     good += 0.5 * len * (ok(i) + ok(i + 1));
   }
-  return total > 0 ? good / total : 0.0;
+  return total > 0 ? good / total : 1.0;
+}
+
+double neighbour_share(const std::vector<Vec3>& axis, const std::vector<double>& spacing) {
+  double total = 0, with = 0;
+  for (size_t i = 0; i + 1 < axis.size(); ++i) {
+    const double len = (axis[i + 1] - axis[i]).norm();
+    total += len;
+    with += 0.5 * len * (std::isfinite(spacing[i]) + std::isfinite(spacing[i + 1]));
+  }
+  return total > 0 ? with / total : 0.0;
 }
 
 double min_nonadjacent_distance(const std::vector<Vec3>& axis) {

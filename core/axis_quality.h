@@ -10,17 +10,21 @@
 
 namespace spiralcool {
 
-/// For every axis point, the distance (mm) to the nearest axis point whose BDM differs from its own
-/// by at least pitch/2 — on an evenly spaced spiral, the neighbouring turn, at distance ≈ W.
+/// For every axis point, the distance (mm) across the channel to the neighbouring turn: the nearest
+/// axis point in the point's normal plane (within about 6°) whose BDM differs from its own by
+/// W/2 to 3W/2 — on an evenly spaced spiral, the next turn inwards or outwards, at distance ≈ W.
 /// +inf where no such point exists. `bdm` holds the BDM value of each axis point. The axis is
 /// densified to pitch/50 so the result errs by at most pitch/100.
 std::vector<double> neighbour_spacing(const std::vector<Vec3>& axis, const std::vector<double>& bdm,
                                       double pitch_mm);
 
-/// Share (0–1) of the axis length whose neighbour spacing lies within pitch·(1 ± tolerance); points
-/// without a neighbouring turn count as outside.
+/// Share (0–1) of the axis length that has a neighbouring turn whose spacing lies within
+/// pitch·(1 ± tolerance); 1 when no part of the axis has a neighbouring turn.
 double spacing_share_within(const std::vector<Vec3>& axis, const std::vector<double>& spacing,
                             double pitch_mm, double tolerance);
+
+/// Share (0–1) of the axis length that has a neighbouring turn at all.
+double neighbour_share(const std::vector<Vec3>& axis, const std::vector<double>& spacing);
 
 /// Smallest distance (mm) between two segments of the polyline that do not share a point, exact
 /// while below the longest segment's length and that length otherwise (+inf for fewer than three

@@ -271,7 +271,18 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
     }
     BoundaryDistanceOptions bo;
     bo.refine = o.refine;
-    const auto bdm = boundary_distance(leaf.mesh.mesh, bo);
+    BoundaryDistanceResult bdm;
+    const bool whole = r.depth == 0 && r.cuts.empty() && o.surface_bdm &&
+                       leaf.mesh.mesh.n_vertices() == mesh.n_vertices();
+    if (whole) {
+      // The submesh of every face, uncut, is the surface itself with its vertex order.
+      bdm.distance = *o.surface_bdm;
+      bdm.has_boundary = true;
+      for (double v : bdm.distance)
+        if (std::isfinite(v)) bdm.max_distance = std::max(bdm.max_distance, v);
+    } else {
+      bdm = boundary_distance(leaf.mesh.mesh, bo);
+    }
     if (!bdm.has_boundary)
       throw InputError("the surface is closed (no boundary loop); a working surface must be open");
     OmegaSimpleOptions so;

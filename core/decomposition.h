@@ -22,6 +22,9 @@ struct DecompositionOptions {
   int max_regions = 512;      ///< stop splitting once this many regions exist (a hard bound)
   int smoothing_passes = 20;  ///< passes of the boundary-shortening face moves
   bool cut_holes = true;      ///< cut regions with several boundary loops into disks
+  /// The surface's own BDM, when the caller has it: reused for the whole surface when that needs
+  /// no cut, instead of being computed a second time.
+  const std::vector<double>* surface_bdm = nullptr;
   /// A piece of a level counts (as a loop in the ω-simple test, as a seed cluster) only when its
   /// peak rises this many ω above the level: lower islands are ripples of the discrete map along a
   /// ridge, too small to hold a turn of channel (see OmegaSimpleOptions::min_height_mm).

@@ -241,6 +241,65 @@ double closest_arc_length(const Loop& l, const Vec3& q) {
   return best_u;
 }
 
+/// The turn fraction along a contour: a non-decreasing map from arc length measured from the
+/// turn's start (0 … length) to the fraction of the turn (0 … 1), as knots with linear pieces.
+struct TurnParam {
+  std::vector<double> u, phi;
+  double at(double x) const {
+    const size_t k = std::upper_bound(u.begin(), u.end(), x) - u.begin();
+    if (k == 0) return phi.front();
+    if (k >= u.size()) return phi.back();
+    const double du = u[k] - u[k - 1];
+    return du > 0 ? phi[k - 1] + (phi[k] - phi[k - 1]) * (x - u[k - 1]) / du : phi[k];
+  }
+  double arc_of(double f) const {  // the first arc length with fraction f
+    const size_t k = std::lower_bound(phi.begin(), phi.end(), f) - phi.begin();
+    if (k == 0) return u.front();
+    if (k >= phi.size()) return u.back();
+    const double dp = phi[k] - phi[k - 1];
+    return dp > 0 ? u[k - 1] + (u[k] - u[k - 1]) * (f - phi[k - 1]) / dp : u[k - 1];
+  }
+};
+
+TurnParam arc_length_param(const Loop& l) {
+  return {{0.0, l.length()}, {0.0, 1.0}};
+}
+
+/// The fractions of the inner contour `inner` (start at arc length u_in) carried over from the
+/// outer contour `outer` (start u_out, fractions `param`) by closest points: a point of the inner
+/// contour takes the fraction of the outer point across from it, so neighbouring turns stay a pitch
+/// apart where the contours are parallel, whatever their shapes (§3.1's arc-length samples only do
+/// so on contours that are scaled copies of each other).
+TurnParam carried_param(const Loop& outer, double u_out, const TurnParam& param, const Loop& inner,
+                        double u_in) {
+  const auto& q = inner.loop->points;
+  const double L_in = inner.length(), L_out = outer.length();
+  std::vector<std::pair<double, double>> knots;
+  knots.reserve(q.size() + 2);
+  for (size_t k = 0; k < q.size(); ++k) {
+    double rel = std::fmod(inner.s[k] - u_in, L_in);
+    if (rel < 0) rel += L_in;
+    double v = std::fmod(closest_arc_length(outer, q[k].position) - u_out, L_out);
+    if (v < 0) v += L_out;
+    double f = param.at(v);
+    // Fractions near the start seam belong to the end of the turn on the far side, and back.
+    if (rel > 0.5 * L_in && f < 0.25) f += 1.0;
+    if (rel < 0.5 * L_in && f > 0.75) f -= 1.0;
+    knots.emplace_back(rel, std::clamp(f, 0.0, 1.0));
+  }
+  std::sort(knots.begin(), knots.end());
+  TurnParam t;
+  t.u.push_back(0.0);
+  t.phi.push_back(0.0);
+  for (const auto& [rel, f] : knots) {
+    t.u.push_back(rel);
+    t.phi.push_back(std::max(t.phi.back(), f));
+  }
+  t.u.push_back(L_in);
+  t.phi.push_back(1.0);
+  return t;
+}
+
 /// Tightest radius of the circle through points j−q, j, j+q of a turn, with q samples ≈ 30°: wide
 /// enough that the BDM's small ripples (a few hundredths of a mm) do not pass for curvature.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to) {
@@ -273,11 +332,27 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   for (int i = 0;; ++i) {
     ContourLevel level = contour(mesh, bdm, m + i * W, o.face_mask);
     if (level.loops.empty()) break;
-    if (level.loops.size() > 1 || !level.loops[0].closed)
-      throw DesignError("the contour at boundary distance " + std::to_string(m + i * W) +
-                        " mm (level " + std::to_string(i) + ") has " +
-                        std::to_string(level.loops.size()) +
-                        " loops; a single spiral needs one loop per level");
+    if (level.loops.size() > 1) {
+      // Extra loops around islands that rise less than min_island_height above the level are
+      // ripples of the discrete map (see OmegaSimpleOptions): keep the longest loop. Islands that
+      // rise higher are real branches, which only a decomposition can give their own spirals.
+      const double height = o.min_island_height_mm < 0 ? 0.25 * W : o.min_island_height_mm;
+      const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
+                           .count_at_least(level.value, height);
+      if (real > 1)
+        throw DesignError("the contour at boundary distance " + std::to_string(level.value) +
+                          " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +
+                          " loops; a single spiral needs one loop per level");
+      auto longest = std::max_element(
+          level.loops.begin(), level.loops.end(),
+          [](const ContourLoop& a, const ContourLoop& b) { return a.length() < b.length(); });
+      ContourLoop keep = std::move(*longest);
+      level.loops.clear();
+      level.loops.push_back(std::move(keep));
+    }
+    if (!level.loops[0].closed)
+      throw DesignError("the contour at boundary distance " + std::to_string(level.value) +
+                        " mm reaches the boundary; the boundary-distance field is not a BDM");
     levels.push_back(std::move(level));
   }
 
@@ -313,18 +388,25 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   }
 
   r.end = SpiralEnd::kInnermostContour;
+  TurnParam param = arc_length_param(loops[0]);  // fractions of the current turn's contour
   for (size_t i = 0; i + 1 < loops.size(); ++i) {
     const Loop& ci = loops[i];
     const Loop& cn = loops[i + 1];
     const SurfacePoint s0 = sample(mesh, ci, u0);
     const double u0r = closest_arc_length(cn, s0.position);
+    const TurnParam next =
+        o.align_turns ? carried_param(ci, u0, param, cn, u0r) : arc_length_param(cn);
     const int n = std::max(o.min_samples_per_turn,
                            static_cast<int>(std::ceil(ci.length() / std::max(l_avg, 1e-300))));
     const size_t first = r.points.size();
     for (int j = 0; j < n; ++j) {
-      SurfacePoint p = j == 0 ? s0 : sample(mesh, ci, u0 + ci.length() * j / n);
-      const SurfacePoint dragger = sample(mesh, cn, u0r + cn.length() * j / n);
-      const double target = m + (i + static_cast<double>(j) / n) * W;
+      // Sample j of C_i (uniform in arc length) at turn fraction f is dragged towards the point of
+      // C_(i+1) with the same fraction, until its BDM is m + (i + f)·W.
+      const double u = ci.length() * j / n;
+      const double f = j == 0 ? 0.0 : param.at(u);
+      SurfacePoint p = j == 0 ? s0 : sample(mesh, ci, u0 + u);
+      const SurfacePoint dragger = sample(mesh, cn, u0r + next.arc_of(f));
+      const double target = m + (i + f) * W;
       if (!surface.drag(p, dragger.position, target)) ++r.drag_failures;
       r.points.push_back(p);
       r.bdm.push_back(j == 0 ? levels[i].value : surface.value(p));
@@ -343,6 +425,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     r.turn_start.push_back(static_cast<int>(first));
     r.min_turn_radius_mm = std::min(r.min_turn_radius_mm, radius);
     u0 = u0r;
+    param = next;
     if (i + 2 == loops.size()) {
       // The last contour: the spiral ends on it, where the next turn would have started.
       r.points.push_back(sample(mesh, cn, u0r));
@@ -350,22 +433,75 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       r.end_value_mm = levels[i + 1].value;
     }
   }
+  // The peak of the map: where a last, partial turn heads once the contours run out.
+  int peak = -1;
+  for (auto f : mesh.faces()) {
+    if (o.face_mask && !(*o.face_mask)[f.idx()]) continue;
+    for (auto v : mesh.fv_range(f))
+      if (peak < 0 || bdm[v.idx()] > bdm[peak] || (bdm[v.idx()] == bdm[peak] && v.idx() < peak))
+        peak = v.idx();
+  }
+  const double stop = 0.05 * W;  // a partial turn ends this far below the peak value
+  const Vec3 peak_point = mesh.point(mesh.vertex_handle(peak));
+  const Loop& last = loops.back();
+  const double last_value = levels.back().value;
+  const int n_last = std::max(o.min_samples_per_turn,
+                              static_cast<int>(std::ceil(last.length() / std::max(l_avg, 1e-300))));
+
   if (loops.size() == 1) {
-    // Only C_0 exists: the surface holds no full turn; the axis is C_0 itself, once round.
-    const int n =
-        std::max(o.min_samples_per_turn,
-                 static_cast<int>(std::ceil(loops[0].length() / std::max(l_avg, 1e-300))));
-    r.turn_start.push_back(0);
-    for (int j = 0; j < n; ++j) {
-      r.points.push_back(sample(mesh, loops[0], u0 + loops[0].length() * j / n));
-      r.bdm.push_back(levels[0].value);
+    // Only C_0 exists: no full turn fits. The axis follows C_0 once round, stopping W short of its
+    // start so that inlet and outlet stay a pitch apart; a loop shorter than 2·W holds no channel.
+    if (last.length() > 2.0 * W) {
+      r.turn_start.push_back(0);
+      const int n = static_cast<int>(std::ceil(n_last * (last.length() - W) / last.length()));
+      for (int j = 0; j <= n; ++j) {
+        r.points.push_back(sample(mesh, last, u0 + (last.length() - W) * j / n));
+        r.bdm.push_back(last_value);
+      }
+      r.min_turn_radius_mm = min_circle_radius(r.points, 0, r.points.size());
+      r.end_value_mm = last_value;
+      if (o.min_radius_mm > 0 && r.min_turn_radius_mm < o.min_radius_mm) {
+        r = SpiralResult();
+        r.end = SpiralEnd::kMinRadius;
+      }
+    } else {
+      r.end = SpiralEnd::kNoContour;
     }
-    r.min_turn_radius_mm = min_circle_radius(r.points, 0, r.points.size());
-    r.end_value_mm = levels[0].value;
-    if (o.min_radius_mm > 0 && r.min_turn_radius_mm < o.min_radius_mm) {
-      r = SpiralResult();
-      r.end = SpiralEnd::kMinRadius;
-      r.end_value_mm = m;
+    if (r.points.empty()) r.end_value_mm = m;
+  } else if (o.finish_at_peak && r.end == SpiralEnd::kInnermostContour &&
+             bdm[peak] - last_value > stop) {
+    // A last, partial turn from the innermost contour towards the peak, at the same pitch, so the
+    // middle of the region is covered too: sample j of the innermost contour is dragged towards the
+    // peak until its BDM reaches that contour's value + (j/n)·W, and the turn ends below the peak,
+    // where a drag fails, or before its radius falls below min_radius.
+    const size_t first = r.points.size() - 1;  // the spiral's end point is the turn's sample 0
+    for (int j = 1; j < n_last; ++j) {
+      const double u = last.length() * j / n_last;
+      const double target = last_value + param.at(u) * W;
+      if (target > bdm[peak] - stop) break;
+      SurfacePoint p = sample(mesh, last, u0 + u);
+      if (!surface.drag(p, peak_point, target)) break;
+      r.points.push_back(p);
+      r.bdm.push_back(surface.value(p));
+    }
+    const size_t q = std::max<size_t>(1, n_last / 12);
+    const size_t built = r.points.size();
+    size_t keep = built;
+    for (size_t j = first + q; j + q < r.points.size(); ++j) {
+      const double radius = min_circle_radius(r.points, j - q, j + q + 1);
+      if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
+        keep = j;
+        break;
+      }
+    }
+    r.points.resize(keep);
+    r.bdm.resize(keep);
+    if (keep > first + 1) {
+      r.turn_start.push_back(static_cast<int>(first));
+      const double radius = min_circle_radius(r.points, first, keep);
+      if (std::isfinite(radius)) r.min_turn_radius_mm = std::min(r.min_turn_radius_mm, radius);
+      r.end = keep < built ? SpiralEnd::kMinRadius : SpiralEnd::kPeak;
+      r.end_value_mm = r.bdm.back();
     }
   }
   if (!std::isfinite(r.min_turn_radius_mm)) r.min_turn_radius_mm = 0;

@@ -25,16 +25,27 @@ struct SpiralOptions {
   double margin_mm = -1.0;  ///< m: BDM value of the outermost turn (mm); negative = W / 2
   double min_radius_mm =
       0.0;  ///< stop before a turn whose radius of curvature falls below this (mm); 0 = no limit
+  /// After the innermost contour, a last partial turn towards the peak of the BDM (same pitch), so
+  /// the middle of the region is covered; false: end on the innermost contour as the paper does.
+  bool finish_at_peak = true;
+  /// Turn fractions carried from each contour to the next by closest points, so neighbouring turns
+  /// stay W apart on contours of any shape; false: the paper's fraction j/n of uniform arc-length
+  /// samples on every contour, which keeps W only where consecutive contours are scaled copies.
+  bool align_turns = false;
   int min_samples_per_turn = 72;  ///< n = max(this, |C_i| / l_avg) samples per turn (paper: 72)
   std::optional<Vec3>
       start_near;  ///< inlet: the point of the outermost contour nearest this; default: largest x
   const std::vector<char>* face_mask = nullptr;  ///< restrict to faces with a non-zero flag
+  /// Extra loops of a level around islands lower than this above it are ignored (BDM ripples);
+  /// negative: W / 4, the decomposition's rule (DecompositionOptions::min_height_fraction).
+  double min_island_height_mm = -1.0;
 };
 
 enum class SpiralEnd {
   kNoContour,         ///< the surface is narrower than the margin: no turn at all
   kInnermostContour,  ///< the next contour vanished
   kMinRadius,         ///< the next turn would be tighter than min_radius_mm
+  kPeak,              ///< a last, partial turn ran from the innermost contour up to the peak
 };
 
 struct SpiralResult {

@@ -28,6 +28,8 @@ const char* to_string(SpiralEnd end) {
       return "surface narrower than the margin";
     case SpiralEnd::kInnermostContour:
       return "innermost contour";
+    case SpiralEnd::kPeak:
+      return "peak";
     case SpiralEnd::kMinRadius:
       return "minimum radius";
   }
@@ -37,6 +39,7 @@ const char* to_string(SpiralEnd end) {
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
   if (!(W > 0)) throw InputError("--pitch: " + std::to_string(W) + " mm; the pitch must be > 0");
+  const double margin = o.spiral.margin_mm < 0 ? 0.5 * W : o.spiral.margin_mm;
   SurfaceDesign d;
   StageTimer timer(d.timing_ms);
   d.area_mm2 = surface_area(mesh);
@@ -48,20 +51,36 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     throw InputError("the surface is closed (no boundary loop); a working surface must be open");
   timer.lap("boundary_distance");
 
-  d.topology = omega_simple(mesh, d.bdm.distance, W);
-  timer.lap("topology");
-  d.face_region.assign(mesh.n_faces(), 0);
-  if (!d.topology.simple) {
-    d.checks.push_back({"omega_simple", 0, 1, ">=", false, ""});
-    return d;
-  }
+  DecompositionOptions dopt;
+  dopt.omega_mm = W;
+  dopt.offset_mm = margin;
+  dopt.refine = o.refine;
+  dopt.max_depth = o.max_depth;
+  dopt.max_regions = o.max_regions;
+  dopt.surface_bdm = &d.bdm.distance;
+  d.decomposition = decompose(mesh, dopt);
+  timer.lap("decomposition");
 
-  const SpiralResult s = spiral(mesh, d.bdm.distance, o.spiral);
-  timer.lap("spiral");
-  if (!s.points.empty()) {
+  d.face_region.assign(mesh.n_faces(), 0);
+  for (const Region& region : d.decomposition.regions) {
+    RegionOutcome out;
+    out.region = region.id;
+    if (!region.omega_simple) {
+      out.status = "not omega-simple";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
+    }
+    const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
+    if (s.points.empty() || s.turns() == 0) {
+      out.status = "too small";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
+    }
     ChannelAxis c;
-    c.id = "1";
-    c.region = 1;
+    c.id = std::to_string(d.channels.size() + 1);
+    c.region = region.id;
     for (const auto& p : s.points) c.points.push_back(p.position);
     c.bdm = s.bdm;
     c.length_mm = s.length_mm;
@@ -73,10 +92,17 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     c.drag_failures = s.drag_failures;
     const auto spacing = neighbour_spacing(c.points, c.bdm, W);
     c.spacing_share = spacing_share_within(c.points, spacing, W, o.spacing_tolerance);
+    c.neighbour_share = neighbour_share(c.points, spacing);
     c.min_self_distance_mm = min_nonadjacent_distance(c.points);
+    out.channel = c.id;
+    out.status = "channel";
+    out.uncovered_area_mm2 = s.area_inside_mm2;
+    for (int f : region.faces) d.face_region[f] = region.id;
     d.channels.push_back(std::move(c));
-    std::fill(d.face_region.begin(), d.face_region.end(), 1);
+    d.outcomes.push_back(out);
   }
+  timer.lap("spiral");
+
   CoverageOptions co;
   co.radius_mm = o.coverage_radius * W;
   co.min_boundary_mm = 0.5 * W;
@@ -95,9 +121,12 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
             std::move(channel)};
     d.checks.push_back(std::move(c));
   };
-  check("omega_simple", d.topology.simple ? 1 : 0, 1, true, "");
+  int not_simple = 0;
+  for (const auto& r : d.decomposition.regions) not_simple += !r.omega_simple;
+  check("regions_not_omega_simple", not_simple, 0, false, "");
   for (const auto& c : d.channels) {
-    check("turn_spacing", c.spacing_share, o.spacing_min_share, true, c.id);
+    // Spacing between neighbouring turns needs two turns at least.
+    if (c.turns >= 2) check("turn_spacing", c.spacing_share, o.spacing_min_share, true, c.id);
     // A crossing shows as a zero distance between segments that share no point.
     check("self_distance_mm", c.min_self_distance_mm, 1e-3, true, c.id);
     check("drag_failures", c.drag_failures, 0, false, c.id);

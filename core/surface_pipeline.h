@@ -1,7 +1,8 @@
 #pragma once
 /// \file surface_pipeline.h
-/// The stages that run on one working surface, strung together: boundary-distance map, topology
-/// scan (ω-simple test), spiral, and the measures of the result. `spiralcool spiral` and later
+/// The stages that run on one working surface, strung together: boundary-distance map,
+/// decomposition into ω-simple regions (holes cut open), one spiral per region, and the measures of
+/// the result. `spiralcool spiral` and later
 /// `spiralcool run` call this once per surface; the CLI only reads options and writes files.
 
 #include <map>
@@ -11,6 +12,7 @@
 #include "core/axis_quality.h"
 #include "core/boundary_distance.h"
 #include "core/contours.h"
+#include "core/decomposition.h"
 #include "core/mesh.h"
 #include "core/spiral.h"
 
@@ -18,6 +20,8 @@ namespace spiralcool {
 
 struct SurfacePipelineOptions {
   int refine = 3;                   ///< k of the BDM graph
+  int max_depth = 16;               ///< decomposition bound: generations of splitting
+  int max_regions = 512;            ///< decomposition bound: regions
   SpiralOptions spiral;             ///< pitch, margin, minimum radius
   double coverage_radius = 0.6;     ///< covered within this many pitches of an axis
   double spacing_tolerance = 0.1;   ///< spacing check: within pitch·(1 ± this)…
@@ -37,14 +41,16 @@ struct ChannelAxis {
   double end_value_mm = 0;     ///< BDM where the spiral ends
   double area_inside_mm2 = 0;  ///< area inside the last turn, left without channel
   SpiralEnd end = SpiralEnd::kNoContour;
-  double spacing_share = 0;         ///< share of the length with neighbour spacing within tolerance
+  double spacing_share = 0;    ///< of the length with a neighbouring turn: share within tolerance
+  double neighbour_share = 0;  ///< share of the length that has a neighbouring turn         ///<
+                               ///< share of the length with neighbour spacing within tolerance
   double min_self_distance_mm = 0;  ///< smallest distance between non-adjacent segments
   int drag_failures = 0;
 };
 
 /// One verified property of the design, as listed in report.json's `checks`.
 struct Check {
-  std::string name;     ///< e.g. "omega_simple", "turn_spacing", "coverage"
+  std::string name;     ///< e.g. "regions_not_omega_simple", "turn_spacing", "coverage"
   double value = 0;     ///< what was measured
   double limit = 0;     ///< the bound it is held to
   std::string compare;  ///< ">=" or "<=": how value must relate to limit
@@ -52,10 +58,19 @@ struct Check {
   std::string channel;  ///< the channel it applies to, empty for the whole surface
 };
 
+/// What became of one region of the decomposition.
+struct RegionOutcome {
+  int region = 0;                 ///< id, as in DecompositionResult::regions
+  std::string channel;            ///< its channel's id, empty when it has none
+  std::string status;             ///< "channel", "too small" (no turn fits), "not omega-simple"
+  double uncovered_area_mm2 = 0;  ///< inside the last turn, or the whole region without channel
+};
+
 struct SurfaceDesign {
-  BoundaryDistanceResult bdm;
-  OmegaSimpleResult topology;    ///< Definition 5 at ω = W
-  std::vector<int> face_region;  ///< per face: region id from 1, 0 = not covered
+  BoundaryDistanceResult bdm;           ///< of the whole surface, from its own boundary
+  DecompositionResult decomposition;    ///< regions, each with its own mesh and BDM
+  std::vector<RegionOutcome> outcomes;  ///< per region, in region order
+  std::vector<int> face_region;  ///< per face: region id from 1, 0 = no channel covers its region
   std::vector<ChannelAxis> channels;
   CoverageResult coverage;  ///< area with BDM > W/2 within coverage_radius·W of an axis
   double area_mm2 = 0;
@@ -63,8 +78,8 @@ struct SurfaceDesign {
   std::map<std::string, double> timing_ms;  ///< wall time per stage
 };
 
-/// Runs the surface stages. A surface that is not ω-simple at ω = W gets its topology result and
-/// no channel (decomposition comes with a later stage).
+/// Runs the surface stages: every region of the decomposition gets one spiral, unless no turn fits
+/// in it (reported with its area) or it could not be made ω-simple within the bounds.
 /// \throw InputError for a closed surface or invalid options.
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& options);
 

@@ -42,19 +42,43 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
   r["bdm"] = {{"max_mm", num(d.bdm.max_distance)},
               {"graph_nodes", d.bdm.graph_nodes},
               {"refine", in.inputs.value("refine", 3)}};
-  r["topology"] = {{"omega_mm", in.inputs.value("pitch_mm", 0.0)},
-                   {"omega_simple", d.topology.simple},
-                   {"levels_checked", d.topology.levels_checked}};
-  if (!d.topology.simple)
-    r["topology"]["first_split"] = {{"level", d.topology.first_split_level},
-                                    {"bdm_mm", d.topology.first_split_value},
-                                    {"loops", d.topology.loops_at_split}};
+  // The decomposition: every split made, and every region with what became of it.
+  json splits = json::array();
+  for (const auto& sp : d.decomposition.splits)
+    splits.push_back({{"depth", sp.depth},
+                      {"faces", sp.faces},
+                      {"bdm_mm", num(sp.bdm_mm)},
+                      {"loops", sp.loops},
+                      {"regions", sp.clusters}});
+  r["decomposition"] = {{"omega_mm", in.inputs.value("pitch_mm", 0.0)},
+                        {"levels_from_mm", in.inputs.value("margin_mm", 0.0)},
+                        {"regions", d.decomposition.regions.size()},
+                        {"holes_cut", d.decomposition.holes_cut},
+                        {"bound_hit", d.decomposition.bound_hit},
+                        {"splits", splits}};
   json regions = json::array();
-  if (!d.channels.empty())
-    regions.push_back({{"id", 1}, {"faces", mesh.n_faces()}, {"area_mm2", num(d.area_mm2)}});
+  double uncovered = 0;
+  for (size_t i = 0; i < d.decomposition.regions.size(); ++i) {
+    const Region& reg = d.decomposition.regions[i];
+    const RegionOutcome& out = d.outcomes[i];
+    json j = {{"id", reg.id},
+              {"faces", reg.faces.size()},
+              {"area_mm2", num(reg.area_mm2)},
+              {"depth", reg.depth},
+              {"split_at_bdm_mm", reg.depth > 0 ? num(reg.split_bdm_mm) : json()},
+              {"split_loops", reg.depth > 0 ? json(reg.split_loops) : json()},
+              {"holes_cut", reg.holes_cut},
+              {"max_bdm_mm", num(reg.max_bdm_mm)},
+              {"omega_simple", reg.omega_simple},
+              {"status", out.status},
+              {"channel", out.channel.empty() ? json() : json(out.channel)},
+              {"uncovered_area_mm2", num(out.uncovered_area_mm2)}};
+    if (!reg.note.empty()) j["note"] = reg.note;
+    regions.push_back(j);
+    uncovered += out.uncovered_area_mm2;
+  }
   r["regions"] = regions;
   json channels = json::array();
-  double uncovered = d.channels.empty() ? d.area_mm2 : 0.0;
   for (const auto& c : d.channels) {
     channels.push_back({{"id", c.id},
                         {"region", c.region},
@@ -66,11 +90,11 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"end_bdm_mm", num(c.end_value_mm)},
                         {"area_inside_last_turn_mm2", num(c.area_inside_mm2)},
                         {"spacing_within_tolerance", num(c.spacing_share)},
+                        {"length_with_neighbouring_turn", num(c.neighbour_share)},
                         {"min_self_distance_mm", num(c.min_self_distance_mm)}});
-    uncovered += c.area_inside_mm2;
   }
   r["channels"] = channels;
-  r["area_left_inside_mm2"] = num(uncovered);
+  r["area_without_channel_mm2"] = num(uncovered);
   json checks = json::array();
   for (const auto& c : d.checks) {
     json j = {{"name", c.name},

@@ -9,6 +9,7 @@ add_executable(core_tests
   core/contours_test.cpp
   core/spiral_test.cpp
   core/decomposition_test.cpp
+  core/surface_pipeline_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})

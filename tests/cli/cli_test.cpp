@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "core/shapes.h"
@@ -110,7 +111,7 @@ TEST(Cli, SpiralWritesAxesRegionsAndReport) {
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(report["inputs"]["pitch_mm"], 10.0);
   EXPECT_EQ(report["inputs"]["margin_mm"], 5.0);
-  EXPECT_TRUE(report["topology"]["omega_simple"].get<bool>());
+  EXPECT_EQ(report["regions"].size(), 1u);
   ASSERT_EQ(report["channels"].size(), 1u);
   EXPECT_GT(report["coverage"]["surface"].get<double>(), 0.95);
   EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
@@ -160,19 +161,30 @@ TEST(Cli, BdmWritesOneRowPerVertexInInputOrder) {
   EXPECT_EQ(rows, static_cast<int>(disk.n_vertices()));
 }
 
-TEST(Cli, NotOmegaSimpleEndsWithStatusOneAndNamesTheLevel) {
-  const fs::path surface = scratch() / "peanut.obj";
-  write_obj(make_peanut(100.0, 0.3, {2.0, 0.2, 5}), surface);
-  const fs::path out = scratch() / "peanut_out";
+TEST(Cli, DumbbellIsDecomposedIntoTwoChannels) {
+  const fs::path surface = scratch() / "dumbbell.obj";
+  write_obj(make_dumbbell(50.0, 70.0, 16.0, {2.5, 0.2, 5}), surface);
+  const fs::path out = scratch() / "dumbbell_out";
   const Outcome r = run("spiral " + surface.string() + " --pitch 20 --out " + out.string());
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("not ω-simple"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("splits into 2 loops"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 0) << r.err;
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
-  EXPECT_FALSE(report["topology"]["omega_simple"].get<bool>());
-  EXPECT_EQ(report["topology"]["first_split"]["loops"], 2);
-  EXPECT_EQ(report["topology"]["first_split"]["level"], 2);
-  EXPECT_TRUE(report["channels"].empty());
+  ASSERT_EQ(report["regions"].size(), 2u);
+  ASSERT_EQ(report["channels"].size(), 2u);
+  ASSERT_EQ(report["decomposition"]["splits"].size(), 1u);
+  EXPECT_EQ(report["decomposition"]["splits"][0]["loops"], 2);
+  EXPECT_EQ(report["decomposition"]["splits"][0]["bdm_mm"], 10.0);  // the level m, above the neck
+  for (const auto& reg : report["regions"]) EXPECT_EQ(reg["status"], "channel");
+  // regions.csv: both ids, every face in one of them.
+  std::istringstream in(slurp(out / "regions.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::set<int> ids;
+  while (std::getline(in, line)) ids.insert(std::stoi(line.substr(line.rfind(',') + 1)));
+  EXPECT_EQ(ids, (std::set<int>{1, 2}));
+  // Channel ids 1 and 2 in axes.csv.
+  const std::string axes = slurp(out / "axes.csv");
+  EXPECT_NE(axes.find("\n1,0,"), std::string::npos);
+  EXPECT_NE(axes.find("\n2,0,"), std::string::npos);
 }
 
 TEST(Cli, MissingFileIsAnInputError) {

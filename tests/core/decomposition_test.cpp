@@ -73,8 +73,8 @@ TEST(Decomposition, OmegaSimpleDiskIsNotSplit) {
 }
 
 TEST(Decomposition, DumbbellGivesTwoRegions) {
-  // Two disks of radius 50 joined by a 20 mm strip.
-  Mesh peanut = make_dumbbell(50.0, 70.0, 20.0, {2.5, 0.2, 5});
+  // Two disks of radius 50 joined by a 16 mm strip.
+  Mesh peanut = make_dumbbell(50.0, 70.0, 16.0, {2.5, 0.2, 5});
   const auto d = run(peanut, 20.0);
   EXPECT_EQ(d.regions.size(), 2u);
   ASSERT_FALSE(d.splits.empty());

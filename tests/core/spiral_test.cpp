@@ -69,7 +69,7 @@ void expect_quality(const Mesh& mesh, double pitch, const char* name) {
 
   // The area left inside the last turn is the area above the end level.
   EXPECT_NEAR(s.area_inside_mm2, area_above(mesh, bdm.distance, s.end_value_mm), 1e-9);
-  EXPECT_EQ(s.end, SpiralEnd::kInnermostContour);
+  EXPECT_EQ(s.end, SpiralEnd::kPeak);
 }
 
 }  // namespace
@@ -89,10 +89,18 @@ TEST(Spiral, TurnsFollowTheContoursOfTheDisk) {
   SpiralOptions o;
   o.pitch_mm = 10.0;
   const auto s = spiral(disk, bdm.distance, o);
-  EXPECT_EQ(s.turns(), 9);  // contours at 5, 15, …, 95
+  // Contours at 5, 15, …, 95: nine full turns and a partial one towards the centre.
+  EXPECT_EQ(s.turns(), 10);
   for (size_t i = 0; i < s.points.size(); ++i)
     EXPECT_NEAR(s.points[i].position.head<2>().norm(), 100.0 - s.bdm[i], 0.6) << i;
-  EXPECT_NEAR(s.end_value_mm, 95.0, 1e-12);
+  EXPECT_GT(s.end_value_mm, 99.0);  // within W/20 of the peak (≈ 100.5: the BDM runs long)
+  EXPECT_EQ(s.end, SpiralEnd::kPeak);
+  // Without the last partial turn the spiral ends on the innermost contour, as in the paper.
+  o.finish_at_peak = false;
+  const auto paper = spiral(disk, bdm.distance, o);
+  EXPECT_EQ(paper.turns(), 9);
+  EXPECT_EQ(paper.end, SpiralEnd::kInnermostContour);
+  EXPECT_NEAR(paper.end_value_mm, 95.0, 1e-12);
   // Inlet: the point of the outermost contour with the largest x.
   EXPECT_NEAR(s.points[0].position.x(), 95.0, 0.6);
   EXPECT_NEAR(s.points[0].position.y(), 0.0, 2.0);

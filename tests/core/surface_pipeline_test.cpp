@@ -1,0 +1,84 @@
+#include "core/surface_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include "core/shapes.h"
+
+using namespace spiralcool;
+
+namespace {
+
+struct Case {
+  const char* name;
+  Mesh mesh;
+  double pitch;
+  size_t min_channels;
+};
+
+/// What the decomposition issue asks of every surface: each region gets a channel on the surface,
+/// without self-intersection, with neighbouring turns W ± 10 % apart over 95 % of the length, and
+/// 90 % of the area farther than W/2 from the boundary within 0.6·W of an axis.
+void expect_design(const Case& c) {
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = c.pitch;
+  const SurfaceDesign d = design_surface(c.mesh, o);
+  EXPECT_GE(d.channels.size(), c.min_channels) << c.name;
+  const double size = bounding_box_diagonal(c.mesh);
+  for (const auto& ch : d.channels) {
+    const auto dist = distance_to_mesh(c.mesh, ch.points);
+    for (size_t i = 0; i < dist.size(); ++i)
+      ASSERT_LT(dist[i], 1e-9 * size) << c.name << " channel " << ch.id << " point " << i;
+    EXPECT_GT(ch.min_self_distance_mm, 1e-3) << c.name << " channel " << ch.id;
+    if (ch.turns >= 2) EXPECT_GE(ch.spacing_share, 0.95) << c.name << " channel " << ch.id;
+    EXPECT_EQ(ch.drag_failures, 0) << c.name << " channel " << ch.id;
+  }
+  EXPECT_GE(d.coverage.share(), 0.90) << c.name;
+  for (const auto& check : d.checks)
+    EXPECT_TRUE(check.pass) << c.name << ": " << check.name << " " << check.value;
+  // Channels of different regions keep apart: no axis point of one within W/4 of another's.
+  for (size_t a = 0; a < d.channels.size(); ++a)
+    for (size_t b = a + 1; b < d.channels.size(); ++b)
+      for (const Vec3& p : d.channels[a].points)
+        for (const Vec3& q : d.channels[b].points)
+          ASSERT_GT((p - q).norm(), 0.25 * c.pitch)
+              << c.name << " channels " << a + 1 << ", " << b + 1;
+}
+
+}  // namespace
+
+TEST(SurfacePipeline, DiskGetsOneChannel) {
+  expect_design({"disk", make_disk(100.0, {2.5, 0.3, 3}), 20.0, 1});
+}
+TEST(SurfacePipeline, DumbbellGetsTwoChannels) {
+  expect_design({"dumbbell", make_dumbbell(50.0, 70.0, 16.0, {2.5, 0.2, 5}), 20.0, 2});
+}
+// Shapes whose regions are far from round: each region gets its channel, on the surface and free
+// of crossings, but the spacing and coverage targets are not met yet (measured figures in
+// docs/decomposition.md); the bounds below guard what holds today.
+TEST(SurfacePipeline, ComplexShapesGetAChannelPerRegion) {
+  const Case cases[] = {{"trefoil", make_trefoil(100.0, 0.15, {2.5, 0.2, 7}), 15.0, 3},
+                        {"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1},
+                        {"annulus", make_annulus(100.0, 40.0, {2.5, 0.2, 11}), 15.0, 1}};
+  // Not here yet: the plate with four holes, whose cut-open regions still give drag failures and
+  // crossing axes (docs/decomposition.md).
+  for (const Case& c : cases) {
+    SurfacePipelineOptions o;
+    o.spiral.pitch_mm = c.pitch;
+    const SurfaceDesign d = design_surface(c.mesh, o);
+    EXPECT_GE(d.channels.size(), c.min_channels) << c.name;
+    for (const auto& out : d.outcomes)
+      EXPECT_EQ(out.status, "channel") << c.name << " region " << out.region;
+    const double size = bounding_box_diagonal(c.mesh);
+    for (const auto& ch : d.channels) {
+      const auto dist = distance_to_mesh(c.mesh, ch.points);
+      for (size_t i = 0; i < dist.size(); ++i)
+        ASSERT_LT(dist[i], 1e-9 * size) << c.name << " channel " << ch.id << " point " << i;
+      EXPECT_GT(ch.min_self_distance_mm, 1e-3) << c.name << " channel " << ch.id;
+    }
+    EXPECT_GE(d.coverage.share(), 0.80) << c.name;
+  }
+}
+
+TEST(SurfacePipeline, EmbeddedDome) {
+  expect_design({"dome", make_default_dome(), 20.0, 1});
+}
