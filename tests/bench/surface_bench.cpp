@@ -6,6 +6,7 @@
 
 #include "core/boundary_distance.h"
 #include "core/contours.h"
+#include "core/decomposition.h"
 #include "core/shapes.h"
 #include "core/spiral.h"
 
@@ -64,6 +65,32 @@ void BM_BdmContoursSpiral(benchmark::State& state) {
   peak_rss(state);
 }
 BENCHMARK(BM_BdmContoursSpiral)->Unit(benchmark::kMillisecond);
+
+// The decomposition issue's target: decomposition plus one spiral per region on a ~50k-triangle
+// surface with 3 to 5 regions (a three-lobed plate, W = 15 mm).
+const Mesh& lobes() {
+  static const Mesh mesh = make_trefoil(130.0, 0.15, {1.45, 0.2, 7});
+  return mesh;
+}
+
+void BM_DecompositionAndSpirals(benchmark::State& state) {
+  DecompositionOptions o;
+  o.omega_mm = 15.0;
+  SpiralOptions so;
+  so.pitch_mm = 15.0;
+  size_t regions = 0;
+  for (auto _ : state) {
+    // The surface's own BDM is part of the work: the decomposition starts from it.
+    const auto bdm = boundary_distance(lobes()).distance;
+    o.surface_bdm = &bdm;
+    const auto d = decompose(lobes(), o);
+    for (const auto& r : d.regions) benchmark::DoNotOptimize(spiral(r.mesh.mesh, r.bdm, so));
+    regions = d.regions.size();
+  }
+  state.counters["regions"] = static_cast<double>(regions);
+  state.counters["faces"] = static_cast<double>(lobes().n_faces());
+}
+BENCHMARK(BM_DecompositionAndSpirals)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

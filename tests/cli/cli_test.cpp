@@ -34,6 +34,16 @@ fs::path scratch() {
   return dir;
 }
 
+/// Removes the scratch folder when the test program ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratch(), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
@@ -222,6 +232,73 @@ TEST(Cli, NonManifoldSurfaceIsAnInputError) {
   expect_one_error_line(
       run("spiral " + surface.string() + " --pitch 10 --out " + (scratch() / "fin_out").string()),
       "manifold");
+}
+
+// The foundation issue's list of mesh defects, seen from the command line: rejected ones end with
+// exit 2 and one error line naming the file and the defect; repaired ones run (exit 0) and say what
+// was changed in a warning.
+TEST(Cli, EveryMeshDefectGivesItsStatusAndMessage) {
+  struct Defect {
+    const char* file;
+    std::string text;
+    int status;
+    const char* message;
+  };
+  // A 2 × 1 strip of four triangles, the base of the repaired cases.
+  const std::string v = "v 0 0 0\nv 10 0 0\nv 20 0 0\nv 0 10 0\nv 10 10 0\nv 20 10 0\n";
+  const std::string strip = v + "f 1 2 5\nf 1 5 4\nf 2 3 6\nf 2 6 5\n";
+  const Defect defects[] = {
+      {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", 2, "nan"},
+      {"inf.obj", "v 0 0 0\nv 1 0 inf\nv 0 1 0\nf 1 2 3\n", 2, "inf"},
+      {"huge.obj", "v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n", 2, "1e+300"},
+      {"index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", 2, "7"},
+      {"index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n", 2, "9"},
+      {"empty.obj", "", 2, "empty"},
+      {"vertices_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", 2, "face"},
+      {"fin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", 2,
+       "manifold"},
+      {"bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n", 2,
+       "fans"},
+      {"closed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n", 2,
+       "closed"},
+      {"quads.obj", v + "f 1 2 5 4\nf 2 3 6 5\n", 0, "triangulat"},
+      {"duplicates.stl", "", 0, "merged 6 duplicate vertices"},
+      {"zero_area.obj", strip + "f 1 2 3\n", 0, "zero"},
+      {"flipped.obj", v + "f 1 2 5\nf 1 4 5\nf 2 3 6\nf 2 6 5\n", 0, "flip"},
+  };
+  for (const Defect& d : defects) {
+    const fs::path path = scratch() / d.file;
+    if (std::string(d.file) == "duplicates.stl") {
+      // An ASCII STL is a triangle soup: every shared corner arrives twice.
+      std::ofstream out(path);
+      out << "solid strip\n";
+      const double pts[4][3][3] = {{{0, 0, 0}, {10, 0, 0}, {10, 10, 0}},
+                                   {{0, 0, 0}, {10, 10, 0}, {0, 10, 0}},
+                                   {{10, 0, 0}, {20, 0, 0}, {20, 10, 0}},
+                                   {{10, 0, 0}, {20, 10, 0}, {10, 10, 0}}};
+      for (const auto& tri : pts) {
+        out << "facet normal 0 0 1\nouter loop\n";
+        for (const auto& p : tri) out << "vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
+        out << "endloop\nendfacet\n";
+      }
+      out << "endsolid strip\n";
+    } else {
+      std::ofstream(path) << d.text;
+    }
+    const fs::path out = scratch() / (std::string(d.file) + ".out");
+    const Outcome r = run("bdm " + path.string() + " --out " + out.string());
+    EXPECT_EQ(r.status, d.status) << d.file << ": " << r.err;
+    EXPECT_NE(r.err.find(path.string()), std::string::npos) << d.file << ": " << r.err;
+    EXPECT_NE(r.err.find(d.message), std::string::npos) << d.file << ": " << r.err;
+    if (d.status == 2) {
+      EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << d.file << ": " << r.err;
+      EXPECT_EQ(count_lines(r.err), 1) << d.file << ": " << r.err;
+      EXPECT_FALSE(fs::exists(out)) << d.file;
+    } else {
+      EXPECT_NE(r.err.find("warning: "), std::string::npos) << d.file << ": " << r.err;
+      EXPECT_TRUE(fs::exists(out)) << d.file;
+    }
+  }
 }
 
 TEST(Cli, BadOptionsAreUsageErrors) {
