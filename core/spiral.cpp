@@ -127,10 +127,41 @@ class Surface {
   /// Returns false when the walk leaves the surface or runs out of steps; p is then the last
   /// position reached.
   bool drag(SurfacePoint& p, const Vec3& dragger, double target) const {
+    return walk(p, &dragger, target);
+  }
+
+  /// Steepest ascent of the BDM from p until it reaches `target`: the fallback where the straight
+  /// way to the dragger runs into the boundary (a cut, a concave edge). Inside an ω-simple region
+  /// the BDM rises towards its peak along this path, and the boundary (BDM 0) is never met.
+  bool ascend(SurfacePoint& p, double target) const { return walk(p, nullptr, target); }
+
+  /// Gradient of the BDM in face f (constant: the map is linear there), in the face's plane.
+  Vec3 gradient(int f) const {
+    const auto& c = corners_[f];
+    const Vec3 a = point(c[0]), b = point(c[1]), d = point(c[2]);
+    const Vec3 n2 = (b - a).cross(d - a);  // twice the area times the unit normal
+    const double area2 = n2.squaredNorm();
+    if (area2 <= 0) return Vec3::Zero();
+    // ∇φ_i = n × e_i / (2A), e_i the edge opposite corner i, counter-clockwise.
+    return (bdm_[c[0]] * n2.cross(d - b) + bdm_[c[1]] * n2.cross(a - d) +
+            bdm_[c[2]] * n2.cross(b - a)) /
+           area2;
+  }
+
+ private:
+  /// Moves p face by face along the plane towards `dragger` (or, without one, up the gradient of
+  /// each face) until its BDM reaches `target` (Eq. 6–8). Returns false when the walk leaves the
+  /// surface or runs out of steps; p is then the last position reached.
+  bool walk(SurfacePoint& p, const Vec3* dragger_or_null, double target) const {
     int previous = -1;
+    const double reach = 1e6;  // a "dragger" far up the gradient, in mm
     for (int step = 0; step < 4096; ++step) {
       const double vp = value(p);
       if (vp >= target) return true;
+      const Vec3 dragger = dragger_or_null
+                               ? *dragger_or_null
+                               : Vec3(p.position + reach * gradient(p.face).normalized());
+      if (!dragger_or_null && gradient(p.face).squaredNorm() == 0) return false;
       Ghost g = ghost(p.face, p.position, dragger);
       if (!g.found) {
         // The way to the dragger leaves this face through the edge or corner p lies on: go on in
@@ -139,7 +170,10 @@ class Surface {
         Ghost best;
         for (int f : faces_sharing(p)) {
           if (f == previous) continue;
-          Ghost h = ghost(f, p.position, dragger);
+          const Vec3 towards = dragger_or_null
+                                   ? *dragger_or_null
+                                   : Vec3(p.position + reach * gradient(f).normalized());
+          Ghost h = ghost(f, p.position, towards);
           if (h.found && h.score > best.score) {
             best = h;
             best_face = f;
@@ -407,7 +441,12 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       SurfacePoint p = j == 0 ? s0 : sample(mesh, ci, u0 + u);
       const SurfacePoint dragger = sample(mesh, cn, u0r + next.arc_of(f));
       const double target = m + (i + f) * W;
-      if (!surface.drag(p, dragger.position, target)) ++r.drag_failures;
+      if (!surface.drag(p, dragger.position, target)) {
+        // The straight way to the dragger ran into the boundary: climb the map instead, from the
+        // sample's own place.
+        p = j == 0 ? s0 : sample(mesh, ci, u0 + u);
+        if (!surface.ascend(p, target)) ++r.drag_failures;
+      }
       r.points.push_back(p);
       r.bdm.push_back(j == 0 ? levels[i].value : surface.value(p));
     }
