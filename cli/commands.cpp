@@ -96,10 +96,8 @@ int run_bdm(const BdmFlags& f, const CommonFlags& common) {
 }
 
 int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
-  if (f.pattern != "spiral")
-    throw InputError("--pattern " + f.pattern +
-                     ": only the plain spiral is available in this version (the Fermat in-out "
-                     "pattern is planned)");
+  if (f.pattern != "spiral" && f.pattern != "fermat")
+    throw InputError("--pattern " + f.pattern + ": unknown pattern (allowed: spiral, fermat)");
   Progress progress(common.quiet);
   // Refuse an --out that would swallow the input before any work is done.
   std::vector<fs::path> inputs;
@@ -118,6 +116,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   o.spiral.pitch_mm = f.pitch_mm;
   o.spiral.margin_mm = f.margin_mm;
   o.spiral.min_radius_mm = f.min_radius_mm;
+  o.pattern = f.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
   progress.say("boundary distance, decomposition and spirals");
   SurfaceDesign d;
   try {

@@ -12,6 +12,8 @@ add_library(spiralcool_core
   contours.cpp
   spiral.h
   spiral.cpp
+  fermat.h
+  fermat.cpp
   axis_quality.h
   axis_quality.cpp
   surface_pipeline.h

@@ -200,57 +200,80 @@ CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
   return r;
 }
 
-double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   // Ericson §5.1.5: the closest point by Voronoi regions of the triangle.
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  if (d1 <= 0 && d2 <= 0) return a;
   const Vec3 bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  if (d3 >= 0 && d4 <= d3) return b;
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
   const Vec3 cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  if (d6 >= 0 && d5 <= d6) return c;
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   const double den = 1.0 / (va + vb + vc);
-  return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
+  return a + ab * (vb * den) + ac * (vc * den);
 }
 
-std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries) {
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  return (closest_point_on_triangle(p, a, b, c) - p).norm();
+}
+
+struct ClosestPointQuery::Impl {
   Cloud centroids;
   std::vector<std::array<Vec3, 3>> tri;
   double r_max = 0;
+  std::unique_ptr<Tree> tree;
+};
+
+ClosestPointQuery::ClosestPointQuery(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   for (auto f : mesh.faces()) {
     const auto p = face_points(mesh, f);
     const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
-    centroids.pts.push_back(c);
-    tri.push_back(p);
-    for (const Vec3& q : p) r_max = std::max(r_max, (q - c).norm());
+    impl_->centroids.pts.push_back(c);
+    impl_->tri.push_back(p);
+    for (const Vec3& q : p) impl_->r_max = std::max(impl_->r_max, (q - c).norm());
   }
-  Tree tree(3, centroids, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  tree.buildIndex();
+  impl_->tree =
+      std::make_unique<Tree>(3, impl_->centroids, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  impl_->tree->buildIndex();
+}
+
+ClosestPointQuery::~ClosestPointQuery() = default;
+
+ClosestPointQuery::Hit ClosestPointQuery::closest(const Vec3& q) const {
+  // The nearest centroid's own triangle is at most that far, so the search radius below holds
+  // every triangle that can be closer.
+  const double reach = std::sqrt(nearest_sq(*impl_->tree, q)) + impl_->r_max;
+  std::vector<std::pair<unsigned, double>> hits;
+  impl_->tree->radiusSearch(q.data(), reach * reach, hits, nanoflann::SearchParams(10, 0, false));
+  Hit best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const auto& h : hits) {
+    const auto& t = impl_->tri[h.first];
+    const Vec3 c = closest_point_on_triangle(q, t[0], t[1], t[2]);
+    const double d = (c - q).norm();
+    if (d < best.distance || (d == best.distance && static_cast<int>(h.first) < best.face)) {
+      best.distance = d;
+      best.point = c;
+      best.face = static_cast<int>(h.first);
+    }
+  }
+  return best;
+}
+
+std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries) {
+  const ClosestPointQuery query(mesh);
   std::vector<double> out;
   out.reserve(queries.size());
-  std::vector<std::pair<unsigned, double>> hits;
-  for (const Vec3& q : queries) {
-    // Any triangle closer than `best` has its centroid within best + r_max of q.
-    // The nearest centroid's own triangle is at most that far, so the search radius below holds
-    // every triangle that can be closer.
-    const double reach = std::sqrt(nearest_sq(tree, q)) + r_max;
-    double best = std::numeric_limits<double>::infinity();
-    hits.clear();
-    tree.radiusSearch(q.data(), reach * reach, hits, nanoflann::SearchParams(10, 0, false));
-    for (const auto& h : hits)
-      best = std::min(
-          best, point_triangle_distance(q, tri[h.first][0], tri[h.first][1], tri[h.first][2]));
-    out.push_back(best);
-  }
+  for (const Vec3& q : queries) out.push_back(query.closest(q).distance);
   return out;
 }
 

@@ -4,6 +4,7 @@
 /// self-intersection, and coverage of the surface (the share within 0.6·W of an axis). Used by
 /// the report and by the tests alike.
 
+#include <memory>
 #include <vector>
 
 #include "core/mesh.h"
@@ -50,11 +51,34 @@ struct CoverageResult {
 CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
                         const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& options);
 
+/// The point of triangle abc closest to p.
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 /// Distance (mm) from a point to the closest point of a triangle.
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
-/// Distance (mm) from each query point to the mesh surface, exact per triangle, with a k-d tree
-/// over face centroids to find the candidates.
+/// Closest points on a mesh, exact per triangle, with a k-d tree over face centroids (built once)
+/// to find the candidate faces.
+class ClosestPointQuery {
+ public:
+  explicit ClosestPointQuery(const Mesh& mesh);
+  ~ClosestPointQuery();
+  ClosestPointQuery(const ClosestPointQuery&) = delete;
+  ClosestPointQuery& operator=(const ClosestPointQuery&) = delete;
+
+  struct Hit {
+    int face = -1;
+    Vec3 point = Vec3::Zero();
+    double distance = 0;
+  };
+  Hit closest(const Vec3& q) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Distance (mm) from each query point to the mesh surface (ClosestPointQuery).
 std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries);
 
 }  // namespace spiralcool

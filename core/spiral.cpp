@@ -419,6 +419,8 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       }
       u0 = loops[0].s[best];
     }
+    if (o.opposite_of && !o.opposite_of->empty())
+      u0 = closest_arc_length(loops[0], (*o.opposite_of)[0]) + 0.5 * loops[0].length();
   }
 
   r.end = SpiralEnd::kInnermostContour;
@@ -427,7 +429,9 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     const Loop& ci = loops[i];
     const Loop& cn = loops[i + 1];
     const SurfacePoint s0 = sample(mesh, ci, u0);
-    const double u0r = closest_arc_length(cn, s0.position);
+    const double u0r = o.opposite_of && o.opposite_of->size() > i + 1
+                           ? closest_arc_length(cn, (*o.opposite_of)[i + 1]) + 0.5 * cn.length()
+                           : closest_arc_length(cn, s0.position);
     const TurnParam next =
         o.align_turns ? carried_param(ci, u0, param, cn, u0r) : arc_length_param(cn);
     const int n = std::max(o.min_samples_per_turn,

@@ -36,6 +36,10 @@ struct SpiralOptions {
   std::optional<Vec3>
       start_near;  ///< inlet: the point of the outermost contour nearest this; default: largest x
   const std::vector<char>* face_mask = nullptr;  ///< restrict to faces with a non-zero flag
+  /// The second arm of a Fermat spiral: turn i starts on its contour half the contour's length past
+  /// the point nearest (*opposite_of)[i] (the first arm's turn starts), instead of at the point
+  /// nearest the previous turn's start.
+  const std::vector<Vec3>* opposite_of = nullptr;
   /// Extra loops of a level around islands lower than this above it are ignored (BDM ripples);
   /// negative: W / 4, the decomposition's rule (DecompositionOptions::min_height_fraction).
   double min_island_height_mm = -1.0;
@@ -46,6 +50,7 @@ enum class SpiralEnd {
   kInnermostContour,  ///< the next contour vanished
   kMinRadius,         ///< the next turn would be tighter than min_radius_mm
   kPeak,              ///< a last, partial turn ran from the innermost contour up to the peak
+  kFermatCentre,      ///< a Fermat double spiral: both arms end on one contour, joined by an S-turn
 };
 
 struct SpiralResult {

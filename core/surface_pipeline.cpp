@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/errors.h"
+#include "core/fermat.h"
 
 namespace spiralcool {
 
@@ -30,6 +31,8 @@ const char* to_string(SpiralEnd end) {
       return "innermost contour";
     case SpiralEnd::kPeak:
       return "peak";
+    case SpiralEnd::kFermatCentre:
+      return "s-turn";
     case SpiralEnd::kMinRadius:
       return "minimum radius";
   }
@@ -71,32 +74,51 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       d.outcomes.push_back(out);
       continue;
     }
-    const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
-    if (s.points.empty() || s.turns() == 0) {
-      out.status = "too small";
-      out.uncovered_area_mm2 = region.area_mm2;
-      d.outcomes.push_back(out);
-      continue;
-    }
     ChannelAxis c;
+    if (o.pattern == Pattern::kFermat) {
+      const FermatResult f = fermat(region.mesh.mesh, region.bdm, o.spiral);
+      if (!f.made()) {
+        out.status = "too small";
+        out.uncovered_area_mm2 = region.area_mm2;
+        d.outcomes.push_back(out);
+        continue;
+      }
+      for (const auto& p : f.points) c.points.push_back(p.position);
+      c.bdm = f.bdm;
+      c.length_mm = f.length_mm;
+      c.turns = f.turns;
+      c.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
+      c.end_value_mm = f.end_value_mm;
+      c.area_inside_mm2 = f.area_inside_mm2;
+      c.end = SpiralEnd::kFermatCentre;
+      c.drag_failures = f.drag_failures;
+    } else {
+      const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
+      if (s.points.empty() || s.turns() == 0) {
+        out.status = "too small";
+        out.uncovered_area_mm2 = region.area_mm2;
+        d.outcomes.push_back(out);
+        continue;
+      }
+      for (const auto& p : s.points) c.points.push_back(p.position);
+      c.bdm = s.bdm;
+      c.length_mm = s.length_mm;
+      c.turns = s.turns();
+      c.min_turn_radius_mm = s.min_turn_radius_mm;
+      c.end_value_mm = s.end_value_mm;
+      c.area_inside_mm2 = s.area_inside_mm2;
+      c.end = s.end;
+      c.drag_failures = s.drag_failures;
+    }
     c.id = std::to_string(d.channels.size() + 1);
     c.region = region.id;
-    for (const auto& p : s.points) c.points.push_back(p.position);
-    c.bdm = s.bdm;
-    c.length_mm = s.length_mm;
-    c.turns = s.turns();
-    c.min_turn_radius_mm = s.min_turn_radius_mm;
-    c.end_value_mm = s.end_value_mm;
-    c.area_inside_mm2 = s.area_inside_mm2;
-    c.end = s.end;
-    c.drag_failures = s.drag_failures;
     const auto spacing = neighbour_spacing(c.points, c.bdm, W);
     c.spacing_share = spacing_share_within(c.points, spacing, W, o.spacing_tolerance);
     c.neighbour_share = neighbour_share(c.points, spacing);
     c.min_self_distance_mm = min_nonadjacent_distance(c.points);
     out.channel = c.id;
     out.status = "channel";
-    out.uncovered_area_mm2 = s.area_inside_mm2;
+    out.uncovered_area_mm2 = c.area_inside_mm2;
     for (int f : region.faces) d.face_region[f] = region.id;
     d.channels.push_back(std::move(c));
     d.outcomes.push_back(out);

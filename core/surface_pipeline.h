@@ -18,7 +18,14 @@
 
 namespace spiralcool {
 
+/// The channel laid in each region.
+enum class Pattern {
+  kSpiral,  ///< one spiral from the boundary in (paper §3)
+  kFermat,  ///< in–out double spiral, both ends on the region's outermost contour
+};
+
 struct SurfacePipelineOptions {
+  Pattern pattern = Pattern::kSpiral;
   int refine = 3;                   ///< k of the BDM graph
   int max_depth = 16;               ///< decomposition bound: generations of splitting
   int max_regions = 512;            ///< decomposition bound: regions

@@ -197,6 +197,29 @@ TEST(Cli, DumbbellIsDecomposedIntoTwoChannels) {
   EXPECT_NE(axes.find("\n2,0,"), std::string::npos);
 }
 
+TEST(Cli, FermatPatternPutsBothEndsOnTheRim) {
+  const fs::path out = scratch() / "fermat_out";
+  const Outcome r =
+      run("spiral " + disk_obj().string() + " --pitch 10 --pattern fermat --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_EQ(report["channels"].size(), 1u);
+  EXPECT_EQ(report["channels"][0]["end"], "s-turn");
+  EXPECT_EQ(report["inputs"]["pattern"], "fermat");
+  // First and last axis points: both at radius 60 − W/2 = 55 (the disk has radius 60).
+  std::istringstream in(slurp(out / "axes.csv"));
+  std::string line, first, last;
+  std::getline(in, line);
+  std::getline(in, first);
+  while (std::getline(in, line)) last = line;
+  for (const std::string& row : {first, last}) {
+    double x, y, z;
+    int ch, pt;
+    ASSERT_EQ(std::sscanf(row.c_str(), "%d,%d,%lf,%lf,%lf", &ch, &pt, &x, &y, &z), 5) << row;
+    EXPECT_NEAR(std::hypot(x, y), 55.0, 0.6) << row;
+  }
+}
+
 TEST(Cli, MissingFileIsAnInputError) {
   const fs::path out = scratch() / "missing_out";
   expect_one_error_line(run("spiral /nonexistent/part.stl --pitch 10 --out " + out.string()),
@@ -311,7 +334,7 @@ TEST(Cli, BadOptionsAreUsageErrors) {
   expect_one_error_line(run("spiral " + disk_obj().string() + " --pitch 10 --margin -1 --out x"),
                         "--margin");
   expect_one_error_line(
-      run("spiral " + disk_obj().string() + " --pitch 10 --out x --pattern fermat"), "fermat");
+      run("spiral " + disk_obj().string() + " --pitch 10 --out x --pattern zigzag"), "zigzag");
   expect_one_error_line(run("bdm " + disk_obj().string() + " --out x.csv --refine 100"),
                         "--refine");
   expect_one_error_line(run("frobnicate"), "frobnicate");

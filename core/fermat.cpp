@@ -1,0 +1,126 @@
+#include "core/fermat.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/axis_quality.h"
+#include "core/contours.h"
+
+namespace spiralcool {
+
+namespace {
+
+/// Keeps the first `turns` turns of an arm, ending on the contour where turn `turns` would start.
+void keep_turns(SpiralResult& arm, int turns) {
+  if (turns >= arm.turns()) return;
+  const size_t end = static_cast<size_t>(arm.turn_start[turns]) + 1;
+  arm.points.resize(end);
+  arm.bdm.resize(end);
+  arm.turn_start.resize(turns);
+}
+
+double tightest_radius(const std::vector<Vec3>& p, double chord) {
+  double r_min = std::numeric_limits<double>::infinity();
+  if (p.size() < 3) return r_min;
+  double step = 0;
+  for (size_t i = 1; i < p.size(); ++i) step += (p[i] - p[i - 1]).norm();
+  step /= static_cast<double>(p.size() - 1);
+  const size_t q =
+      std::max<size_t>(1, static_cast<size_t>(std::lround(chord / std::max(step, 1e-12))));
+  for (size_t j = q; j + q < p.size(); ++j) {
+    const Vec3 &a = p[j - q], &b = p[j], &c = p[j + q];
+    const double area2 = (b - a).cross(c - a).norm();
+    if (area2 > 0)
+      r_min = std::min(r_min, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2 * area2));
+  }
+  return r_min;
+}
+
+}  // namespace
+
+FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o) {
+  const double W = o.pitch_mm;
+  SpiralOptions arm_options = o;
+  arm_options.pitch_mm = 2.0 * W;
+  arm_options.margin_mm = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  arm_options.finish_at_peak = false;
+  arm_options.min_island_height_mm = o.min_island_height_mm < 0 ? 0.25 * W : o.min_island_height_mm;
+  SpiralResult in = spiral(mesh, bdm, arm_options);
+  FermatResult r;
+  if (in.turns() == 0) return r;
+  std::vector<Vec3> starts;
+  for (int t : in.turn_start) starts.push_back(in.points[t].position);
+  starts.push_back(in.points.back().position);
+  arm_options.opposite_of = &starts;
+  SpiralResult out = spiral(mesh, bdm, arm_options);
+
+  const ClosestPointQuery surface(mesh);
+  const double l_avg = average_edge_length(mesh);
+  for (int turns = std::min(in.turns(), out.turns()); turns >= 1; --turns) {
+    keep_turns(in, turns);
+    keep_turns(out, turns);
+    // The S-turn: two half circles of radius |AB|/4 through the midpoint, leaving A along the
+    // in-going arm (its direction made square to AB) and arriving at B along the same direction,
+    // as the out-going arm leaves it; projected point by point onto the surface. Between opposite
+    // points of a circle of radius R this is the loosest G1 S-curve: radius R/2 throughout.
+    const Vec3 a = in.points.back().position, b = out.points.back().position;
+    const Vec3 ta = (a - in.points[in.points.size() - 2].position).normalized();
+    const double span = (b - a).norm();
+    const Vec3 d = (b - a) / span;
+    Vec3 side = ta - ta.dot(d) * d;
+    if (side.squaredNorm() < 1e-12) side = d.unitOrthogonal();
+    side.normalize();
+    const double rho = 0.25 * span;
+    const int half = std::max(8, static_cast<int>(std::ceil(M_PI * rho / std::max(l_avg, 1e-9))));
+    std::vector<SurfacePoint> s_turn;
+    std::vector<Vec3> s_positions;
+    for (int k = 1; k < 2 * half; ++k) {
+      const double phi = M_PI * (k % half) / half;
+      const Vec3 h =
+          k < half ? Vec3(a + rho * d - rho * std::cos(phi) * d + rho * std::sin(phi) * side)
+                   : Vec3(a + 3 * rho * d - rho * std::cos(phi) * d - rho * std::sin(phi) * side);
+      const auto hit = surface.closest(h);
+      SurfacePoint p;
+      p.face = hit.face;
+      p.position = hit.point;
+      p.barycentric = barycentric_in_face(mesh, mesh.face_handle(hit.face), hit.point);
+      s_turn.push_back(p);
+    }
+    s_positions.push_back(a);
+    for (const auto& p : s_turn) s_positions.push_back(p.position);
+    s_positions.push_back(b);
+    const double radius = tightest_radius(s_positions, 0.25 * W);
+    if (o.min_radius_mm > 0 && radius < o.min_radius_mm && turns > 1) continue;
+    if (o.min_radius_mm > 0 && radius < o.min_radius_mm) return FermatResult();
+
+    r.turns = turns;
+    r.s_turn_radius_mm = std::isfinite(radius) ? radius : 0.0;
+    r.min_turn_radius_mm = std::min(in.min_turn_radius_mm, out.min_turn_radius_mm);
+    r.points = in.points;
+    r.bdm = in.bdm;
+    r.s_turn_begin = r.points.size() - 1;
+    for (const auto& p : s_turn) {
+      r.points.push_back(p);
+      double v = 0;
+      int c = 0;
+      for (auto vh : mesh.fv_range(mesh.face_handle(p.face)))
+        v += p.barycentric[c++] * bdm[vh.idx()];
+      r.bdm.push_back(v);
+    }
+    r.s_turn_end = r.points.size();
+    for (size_t i = out.points.size(); i-- > 0;) {
+      r.points.push_back(out.points[i]);
+      r.bdm.push_back(out.bdm[i]);
+    }
+    r.end_value_mm = in.bdm.back();
+    r.area_inside_mm2 = area_above(mesh, bdm, r.end_value_mm, o.face_mask);
+    r.drag_failures = in.drag_failures + out.drag_failures;
+    for (size_t i = 1; i < r.points.size(); ++i)
+      r.length_mm += (r.points[i].position - r.points[i - 1].position).norm();
+    return r;
+  }
+  return r;
+}
+
+}  // namespace spiralcool
