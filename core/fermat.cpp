@@ -49,6 +49,19 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   SpiralResult in = spiral(mesh, bdm, arm_options);
   FermatResult r;
   if (in.turns() == 0) return r;
+  if (in.ring) {
+    // No contour a double pitch inside the outermost one: a single ring along it, open by one
+    // pitch, already has both ends on the outermost contour.
+    r.points = in.points;
+    r.bdm = in.bdm;
+    r.min_turn_radius_mm = in.min_turn_radius_mm;
+    r.s_turn_radius_mm = std::numeric_limits<double>::infinity();
+    r.length_mm = in.length_mm;
+    r.end_value_mm = in.end_value_mm;
+    r.area_inside_mm2 = in.area_inside_mm2;
+    r.s_turn_begin = r.s_turn_end = r.points.size();
+    return r;
+  }
   std::vector<Vec3> starts;
   for (int t : in.turn_start) starts.push_back(in.points[t].position);
   starts.push_back(in.points.back().position);
@@ -73,20 +86,38 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     side.normalize();
     const double rho = 0.25 * span;
     const int half = std::max(8, static_cast<int>(std::ceil(M_PI * rho / std::max(l_avg, 1e-9))));
+    const double level = in.bdm.back();
+    auto value_at = [&](const SurfacePoint& p) {
+      double v = 0;
+      int c = 0;
+      for (auto vh : mesh.fv_range(mesh.face_handle(p.face)))
+        v += p.barycentric[c++] * bdm[vh.idx()];
+      return v;
+    };
+    // On an elongated innermost contour the half circles would bulge out of it and across the
+    // arms: flatten them into half ellipses (side semi-axis `bulge`) until the S-turn stays inside
+    // the contour, where only it runs.
     std::vector<SurfacePoint> s_turn;
-    std::vector<Vec3> s_positions;
-    for (int k = 1; k < 2 * half; ++k) {
-      const double phi = M_PI * (k % half) / half;
-      const Vec3 h =
-          k < half ? Vec3(a + rho * d - rho * std::cos(phi) * d + rho * std::sin(phi) * side)
-                   : Vec3(a + 3 * rho * d - rho * std::cos(phi) * d - rho * std::sin(phi) * side);
-      const auto hit = surface.closest(h);
-      SurfacePoint p;
-      p.face = hit.face;
-      p.position = hit.point;
-      p.barycentric = barycentric_in_face(mesh, mesh.face_handle(hit.face), hit.point);
-      s_turn.push_back(p);
+    for (double bulge = rho; bulge > 0.05 * rho; bulge *= 0.8) {
+      s_turn.clear();
+      bool inside = true;
+      for (int k = 1; k < 2 * half; ++k) {
+        const double phi = M_PI * (k % half) / half;
+        const Vec3 h =
+            k < half
+                ? Vec3(a + rho * d - rho * std::cos(phi) * d + bulge * std::sin(phi) * side)
+                : Vec3(a + 3 * rho * d - rho * std::cos(phi) * d - bulge * std::sin(phi) * side);
+        const auto hit = surface.closest(h);
+        SurfacePoint p;
+        p.face = hit.face;
+        p.position = hit.point;
+        p.barycentric = barycentric_in_face(mesh, mesh.face_handle(hit.face), hit.point);
+        if (value_at(p) < level - 1e-9 * W) inside = false;
+        s_turn.push_back(p);
+      }
+      if (inside) break;
     }
+    std::vector<Vec3> s_positions;
     s_positions.push_back(a);
     for (const auto& p : s_turn) s_positions.push_back(p.position);
     s_positions.push_back(b);

@@ -495,6 +495,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     // Only C_0 exists: no full turn fits. The axis follows C_0 once round, stopping W short of its
     // start so that inlet and outlet stay a pitch apart; a loop shorter than 2·W holds no channel.
     if (last.length() > 2.0 * W) {
+      r.ring = true;
       r.turn_start.push_back(0);
       const int n = static_cast<int>(std::ceil(n_last * (last.length() - W) / last.length()));
       for (int j = 0; j <= n; ++j) {

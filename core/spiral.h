@@ -63,6 +63,7 @@ struct SpiralResult {
   double min_turn_radius_mm = 0;     ///< tightest radius of curvature over the turns kept
   SpiralEnd end = SpiralEnd::kNoContour;
   int drag_failures = 0;  ///< samples whose dragging could not reach its target (should be 0)
+  bool ring = false;      ///< only C_0 exists: the axis is C_0 once round, open by one pitch
   int turns() const { return static_cast<int>(turn_start.size()); }
 };
 
