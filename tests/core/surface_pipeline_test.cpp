@@ -29,7 +29,9 @@ void expect_design(const Case& c) {
     for (size_t i = 0; i < dist.size(); ++i)
       ASSERT_LT(dist[i], 1e-9 * size) << c.name << " channel " << ch.id << " point " << i;
     EXPECT_GT(ch.min_self_distance_mm, 1e-3) << c.name << " channel " << ch.id;
-    if (ch.turns >= 2) EXPECT_GE(ch.spacing_share, 0.95) << c.name << " channel " << ch.id;
+    if (ch.turns >= 2) {
+      EXPECT_GE(ch.spacing_share, 0.95) << c.name << " channel " << ch.id;
+    }
     EXPECT_EQ(ch.drag_failures, 0) << c.name << " channel " << ch.id;
   }
   EXPECT_GE(d.coverage.share(), 0.90) << c.name;
@@ -81,4 +83,21 @@ TEST(SurfacePipeline, ComplexShapesGetAChannelPerRegion) {
 
 TEST(SurfacePipeline, EmbeddedDome) {
   expect_design({"dome", make_default_dome(), 20.0, 1});
+}
+
+TEST(SurfacePipeline, FermatOnTheDomeHasBothEndsOnTheRim) {
+  const Mesh dome = make_default_dome();
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.pattern = Pattern::kFermat;
+  const SurfaceDesign d = design_surface(dome, o);
+  ASSERT_EQ(d.channels.size(), 1u);
+  const auto& ch = d.channels[0];
+  EXPECT_EQ(ch.end, SpiralEnd::kFermatCentre);
+  EXPECT_NEAR(ch.bdm.front(), 10.0, 1e-9);  // inlet on the contour W/2 inside the rim
+  EXPECT_NEAR(ch.bdm.back(), 10.0, 1e-9);   // and so is the outlet
+  EXPECT_GE(ch.spacing_share, 0.95);
+  EXPECT_GT(ch.min_self_distance_mm, 1e-3);
+  EXPECT_GE(d.coverage.share(), 0.95);
+  for (const auto& check : d.checks) EXPECT_TRUE(check.pass) << check.name << " " << check.value;
 }
