@@ -20,6 +20,7 @@ add_library(spiralcool_core
   surface_pipeline.cpp
   submesh.h
   submesh.cpp
+  union_find.h
   decomposition.h
   decomposition.cpp
 )

@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/union_find.h"
 
 namespace spiralcool {
 namespace {
@@ -691,16 +692,6 @@ uint64_t edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
   return static_cast<uint64_t>(a) << 32 | static_cast<uint32_t>(b);
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
 
 /// +1 when the face runs a→b, -1 when it runs b→a (the face contains both).
 int direction(const Face& f, int a, int b) {

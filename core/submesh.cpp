@@ -3,23 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
-namespace spiralcool {
+#include "core/union_find.h"
 
-namespace {
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the lower id survives: deterministic
-  }
-};
-}  // namespace
+namespace spiralcool {
 
 Submesh extract_submesh(const Mesh& mesh, const std::vector<int>& faces,
                         const std::vector<int>& cut_edges) {

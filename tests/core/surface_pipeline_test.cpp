@@ -15,6 +15,18 @@ struct Case {
   size_t min_channels;
 };
 
+/// Every channel point on the surface (independent closest-point query) and no axis crossing
+/// itself.
+void expect_on_surface_uncrossed(const Mesh& mesh, const SurfaceDesign& d, const char* name) {
+  const double size = bounding_box_diagonal(mesh);
+  for (const auto& ch : d.channels) {
+    const auto dist = distance_to_mesh(mesh, ch.points);
+    for (size_t i = 0; i < dist.size(); ++i)
+      ASSERT_LT(dist[i], 1e-9 * size) << name << " channel " << ch.id << " point " << i;
+    EXPECT_GT(ch.min_self_distance_mm, 1e-3) << name << " channel " << ch.id;
+  }
+}
+
 /// What the decomposition issue asks of every surface: each region gets a channel on the surface,
 /// without self-intersection, with neighbouring turns W ± 10 % apart over 95 % of the length, and
 /// 90 % of the area farther than W/2 from the boundary within 0.6·W of an axis.
@@ -23,12 +35,8 @@ void expect_design(const Case& c) {
   o.spiral.pitch_mm = c.pitch;
   const SurfaceDesign d = design_surface(c.mesh, o);
   EXPECT_GE(d.channels.size(), c.min_channels) << c.name;
-  const double size = bounding_box_diagonal(c.mesh);
+  expect_on_surface_uncrossed(c.mesh, d, c.name);
   for (const auto& ch : d.channels) {
-    const auto dist = distance_to_mesh(c.mesh, ch.points);
-    for (size_t i = 0; i < dist.size(); ++i)
-      ASSERT_LT(dist[i], 1e-9 * size) << c.name << " channel " << ch.id << " point " << i;
-    EXPECT_GT(ch.min_self_distance_mm, 1e-3) << c.name << " channel " << ch.id;
     if (ch.turns >= 2) {
       EXPECT_GE(ch.spacing_share, 0.95) << c.name << " channel " << ch.id;
     }
@@ -70,13 +78,7 @@ TEST(SurfacePipeline, ComplexShapesGetAChannelPerRegion) {
     EXPECT_GE(d.channels.size(), c.min_channels) << c.name;
     for (const auto& out : d.outcomes)
       EXPECT_EQ(out.status, "channel") << c.name << " region " << out.region;
-    const double size = bounding_box_diagonal(c.mesh);
-    for (const auto& ch : d.channels) {
-      const auto dist = distance_to_mesh(c.mesh, ch.points);
-      for (size_t i = 0; i < dist.size(); ++i)
-        ASSERT_LT(dist[i], 1e-9 * size) << c.name << " channel " << ch.id << " point " << i;
-      EXPECT_GT(ch.min_self_distance_mm, 1e-3) << c.name << " channel " << ch.id;
-    }
+    expect_on_surface_uncrossed(c.mesh, d, c.name);
     EXPECT_GE(d.coverage.share(), 0.80) << c.name;
   }
 }
