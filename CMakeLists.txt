@@ -33,6 +33,7 @@ find_package(tomlplusplus REQUIRED)
 add_subdirectory(core)
 add_subdirectory(export)
 add_subdirectory(cli)
+add_subdirectory(examples)
 
 if(SPIRALCOOL_TESTS)
   enable_testing()

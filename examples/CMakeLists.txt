@@ -1,0 +1,4 @@
+# Small programs that print the figures quoted in docs/.
+add_executable(bdm_accuracy bdm_accuracy.cpp)
+target_link_libraries(bdm_accuracy PRIVATE spiralcool_core)
+target_compile_options(bdm_accuracy PRIVATE ${SPIRALCOOL_WARNINGS})
