@@ -103,3 +103,36 @@ TEST(SurfacePipeline, FermatOnTheDomeHasBothEndsOnTheRim) {
   EXPECT_GE(d.coverage.share(), 0.95);
   for (const auto& check : d.checks) EXPECT_TRUE(check.pass) << check.name << " " << check.value;
 }
+
+TEST(SurfacePipeline, RegionTooSmallForOneTurnIsReportedWithItsArea) {
+  // A dumbbell with one lobe of radius 50 and one of radius 14: at W = 20 (margin 10) the small
+  // lobe holds no contour loop longer than 2·W, so it gets no channel and is reported with its
+  // area.
+  const Mesh m = make_grid_region(-60, -50, 100, 50,
+                                  [](double x, double y) {
+                                    return std::hypot(x - 50, y) < 50 ||
+                                           std::hypot(x + 40, y) < 16 ||
+                                           (x > -40 && x < 50 && std::abs(y) < 6);
+                                  },
+                                  {1.0, 0.2, 3});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  const SurfaceDesign d = design_surface(m, o);
+  ASSERT_EQ(d.decomposition.regions.size(), 2u);
+  int small = 0, channels = 0;
+  for (size_t i = 0; i < d.outcomes.size(); ++i) {
+    const auto& out = d.outcomes[i];
+    if (out.status == "too small") {
+      ++small;
+      EXPECT_TRUE(out.channel.empty());
+      EXPECT_NEAR(out.uncovered_area_mm2, d.decomposition.regions[i].area_mm2, 1e-9);
+      EXPECT_GT(out.uncovered_area_mm2, 0.0);
+      for (int f : d.decomposition.regions[i].faces) EXPECT_EQ(d.face_region[f], 0);
+    } else {
+      ++channels;
+      EXPECT_EQ(out.status, "channel");
+    }
+  }
+  EXPECT_EQ(small, 1);
+  EXPECT_EQ(channels, 1);
+}
