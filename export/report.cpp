@@ -24,6 +24,11 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
   r["version"] = SPIRALCOOL_VERSION;
   r["command"] = in.command;
   r["inputs"] = in.inputs;
+  // The contract's `design` block: on a bare surface only the pitch is known, and it was given.
+  r["design"] = {{"pitch_mm", in.inputs.value("pitch_mm", 0.0)},
+                 {"pitch_from", "given (--pitch)"},
+                 {"margin_mm", in.inputs.value("margin_mm", 0.0)},
+                 {"margin_from", in.inputs.value("margin_from", std::string())}};
   r["surface"] = {{"source", in.surface},
                   {"vertices", mesh.n_vertices()},
                   {"faces", mesh.n_faces()},
@@ -81,6 +86,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
   json channels = json::array();
   for (const auto& c : d.channels) {
     channels.push_back({{"id", c.id},
+                        {"half", "surface"},
                         {"region", c.region},
                         {"points", c.points.size()},
                         {"axis_length_mm", num(c.length_mm)},

@@ -121,8 +121,11 @@ TEST(Cli, SpiralWritesAxesRegionsAndReport) {
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(report["inputs"]["pitch_mm"], 10.0);
   EXPECT_EQ(report["inputs"]["margin_mm"], 5.0);
+  EXPECT_EQ(report["design"]["pitch_mm"], 10.0);
+  EXPECT_EQ(report["design"]["pitch_from"], "given (--pitch)");
   EXPECT_EQ(report["regions"].size(), 1u);
   ASSERT_EQ(report["channels"].size(), 1u);
+  EXPECT_EQ(report["channels"][0]["half"], "surface");
   EXPECT_GT(report["coverage"]["surface"].get<double>(), 0.95);
   EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
   for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
