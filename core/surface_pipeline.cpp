@@ -39,6 +39,21 @@ const char* to_string(SpiralEnd end) {
   return "?";
 }
 
+namespace {
+/// The fields a spiral and a Fermat double spiral share, copied into a channel axis.
+template <class Result>
+ChannelAxis axis_from(const Result& r) {
+  ChannelAxis c;
+  for (const auto& p : r.points) c.points.push_back(p.position);
+  c.bdm = r.bdm;
+  c.length_mm = r.length_mm;
+  c.end_value_mm = r.end_value_mm;
+  c.area_inside_mm2 = r.area_inside_mm2;
+  c.drag_failures = r.drag_failures;
+  return c;
+}
+}  // namespace
+
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
   if (!(W > 0)) throw InputError("--pitch: " + std::to_string(W) + " mm; the pitch must be > 0");
@@ -75,40 +90,31 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       continue;
     }
     ChannelAxis c;
+    bool made = false;
     if (o.pattern == Pattern::kFermat) {
       const FermatResult f = fermat(region.mesh.mesh, region.bdm, o.spiral);
-      if (!f.made()) {
-        out.status = "too small";
-        out.uncovered_area_mm2 = region.area_mm2;
-        d.outcomes.push_back(out);
-        continue;
+      made = f.made();
+      if (made) {
+        c = axis_from(f);
+        c.turns = f.turns;
+        c.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
+        c.end = SpiralEnd::kFermatCentre;
       }
-      for (const auto& p : f.points) c.points.push_back(p.position);
-      c.bdm = f.bdm;
-      c.length_mm = f.length_mm;
-      c.turns = f.turns;
-      c.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
-      c.end_value_mm = f.end_value_mm;
-      c.area_inside_mm2 = f.area_inside_mm2;
-      c.end = SpiralEnd::kFermatCentre;
-      c.drag_failures = f.drag_failures;
     } else {
       const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
-      if (s.points.empty() || s.turns() == 0) {
-        out.status = "too small";
-        out.uncovered_area_mm2 = region.area_mm2;
-        d.outcomes.push_back(out);
-        continue;
+      made = !s.points.empty() && s.turns() > 0;
+      if (made) {
+        c = axis_from(s);
+        c.turns = s.turns();
+        c.min_turn_radius_mm = s.min_turn_radius_mm;
+        c.end = s.end;
       }
-      for (const auto& p : s.points) c.points.push_back(p.position);
-      c.bdm = s.bdm;
-      c.length_mm = s.length_mm;
-      c.turns = s.turns();
-      c.min_turn_radius_mm = s.min_turn_radius_mm;
-      c.end_value_mm = s.end_value_mm;
-      c.area_inside_mm2 = s.area_inside_mm2;
-      c.end = s.end;
-      c.drag_failures = s.drag_failures;
+    }
+    if (!made) {
+      out.status = "too small";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
     }
     c.id = std::to_string(d.channels.size() + 1);
     c.region = region.id;
