@@ -98,6 +98,8 @@ int run_bdm(const BdmFlags& f, const CommonFlags& common) {
 int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   if (f.pattern != "spiral" && f.pattern != "fermat")
     throw InputError("--pattern " + f.pattern + ": unknown pattern (allowed: spiral, fermat)");
+  if (f.linking != "best" && f.linking != "drag" && f.linking != "winding")
+    throw InputError("--linking " + f.linking + ": unknown linking (allowed: best, drag, winding)");
   Progress progress(common.quiet);
   // Refuse an --out that would swallow the input before any work is done.
   std::vector<fs::path> inputs;
@@ -117,6 +119,9 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   o.spiral.margin_mm = f.margin_mm;
   o.spiral.min_radius_mm = f.min_radius_mm;
   o.pattern = f.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
+  o.linking = f.linking == "drag"      ? Linking::kDrag
+              : f.linking == "winding" ? Linking::kWinding
+                                       : Linking::kBest;
   progress.say("boundary distance, decomposition and spirals");
   SurfaceDesign d;
   try {
@@ -133,6 +138,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
                {"margin_mm", f.margin_mm < 0 ? 0.5 * f.pitch_mm : f.margin_mm},
                {"margin_from", f.margin_mm < 0 ? "default: pitch / 2" : "given"},
                {"pattern", f.pattern},
+               {"linking", f.linking},
                {"min_radius_mm", f.min_radius_mm},
                {"refine", f.refine}};
   write_file(out.file("axes.csv"), axes_csv(d.channels));

@@ -23,6 +23,7 @@ struct SpiralFlags {
   double pitch_mm = 0;
   double margin_mm = -1;  // negative: W / 2
   std::string pattern = "spiral";
+  std::string linking = "best";
   double min_radius_mm = 0;
   int refine = 3;
 };

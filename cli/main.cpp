@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
       ->check(length_mm(true));
   sp_cmd->add_option("--pattern", sp.pattern, "spiral | fermat")->capture_default_str();
   sp_cmd
+      ->add_option("--linking", sp.linking,
+                   "best | drag (paper §3) | winding (level set of a winding field)")
+      ->capture_default_str();
+  sp_cmd
       ->add_option("--min-radius", sp.min_radius_mm,
                    "end before a turn tighter than this radius, mm (0 = no limit)")
       ->check(length_mm(true))

@@ -12,6 +12,7 @@ add_library(spiralcool_core
   contours.cpp
   spiral.h
   spiral.cpp
+  winding_spiral.cpp
   fermat.h
   fermat.cpp
   axis_quality.h

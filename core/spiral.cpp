@@ -334,8 +334,10 @@ TurnParam carried_param(const Loop& outer, double u_out, const TurnParam& param,
   return t;
 }
 
-/// Tightest radius of the circle through points j−q, j, j+q of a turn, with q samples ≈ 30°: wide
-/// enough that the BDM's small ripples (a few hundredths of a mm) do not pass for curvature.
+}  // namespace
+
+// q samples ≈ 30° apart: wide enough that the BDM's small ripples (a few hundredths of a mm) do
+// not pass for curvature.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to) {
   const size_t n = to - from;
   const size_t q = std::max<size_t>(1, n / 12);
@@ -348,8 +350,6 @@ double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size
   }
   return r_min;
 }
-
-}  // namespace
 
 SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o) {
   if (!(o.pitch_mm > 0))

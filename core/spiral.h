@@ -80,6 +80,10 @@ struct SpiralResult {
 ///        at these levels); the message names the level and the loop count.
 SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& options);
 
+/// Tightest radius (mm) of the circle through points j−q, j, j+q of pts[from, to), with q = 1/12 of
+/// the stretch (≈ 30° on a turn); +inf on a straight stretch.
+double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to);
+
 /// Barycentric coordinates of p with respect to face f's corners (mesh.fv_range order), for a point
 /// on or very near the face; clamped to the triangle.
 Vec3 barycentric_in_face(const Mesh& mesh, OpenMesh::FaceHandle f, const Vec3& p);

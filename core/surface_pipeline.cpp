@@ -79,6 +79,10 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   d.decomposition = decompose(mesh, dopt);
   timer.lap("decomposition");
 
+  CoverageOptions region_coverage;
+  region_coverage.radius_mm = o.coverage_radius * W;
+  region_coverage.min_boundary_mm = 0.5 * W;
+  region_coverage.resolution_mm = W / 6.0;  // enough to rank candidates
   d.face_region.assign(mesh.n_faces(), 0);
   for (const Region& region : d.decomposition.regions) {
     RegionOutcome out;
@@ -99,15 +103,56 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
         c.turns = f.turns;
         c.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
         c.end = SpiralEnd::kFermatCentre;
+        c.linking = "fermat";
       }
     } else {
-      const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
-      made = !s.points.empty() && s.turns() > 0;
+      auto candidate = [&](const SpiralResult& s, const char* linking) {
+        ChannelAxis a = axis_from(s);
+        a.linking = linking;
+        a.turns = s.turns();
+        a.min_turn_radius_mm = s.min_turn_radius_mm;
+        a.end = s.end;
+        const auto spacing = neighbour_spacing(a.points, a.bdm, W);
+        a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
+        a.neighbour_share = neighbour_share(a.points, spacing);
+        a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+        a.coverage_share =
+            coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
+        return a;
+      };
+      // The candidate farthest from failing its worse target (spacing or coverage) wins; a failed
+      // drag or trace, or an axis crossing itself, disqualifies.
+      auto score = [&](const ChannelAxis& a) {
+        const double margin =
+            std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
+        return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
+      };
+      std::vector<ChannelAxis> found;
+      if (o.linking != Linking::kWinding) {
+        const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
+        if (!s.points.empty() && s.turns() > 0) found.push_back(candidate(s, "drag"));
+      }
+      // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
+      // for a channel, whichever linking lays it.
+      const bool room = o.linking == Linking::kWinding || !found.empty();
+      // The winding field is tried only where §3's spiral misses a target: on round regions it
+      // rarely does better, and its solve costs more than the whole spiral.
+      const bool drag_passes = !found.empty() && score(found[0]) >= 0;
+      if (o.linking != Linking::kDrag && room && !drag_passes) {
+        for (bool fixed : {true, false}) {
+          WindingFieldOptions wo;
+          wo.fix_boundary = fixed;
+          const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, o.spiral, wo);
+          if (s.turns() > 0 && s.length_mm > 2.0 * W)
+            found.push_back(
+                candidate(s, fixed ? "winding, fixed boundary" : "winding, free boundary"));
+        }
+      }
+      made = !found.empty();
       if (made) {
-        c = axis_from(s);
-        c.turns = s.turns();
-        c.min_turn_radius_mm = s.min_turn_radius_mm;
-        c.end = s.end;
+        c = found[0];
+        for (const auto& a : found)
+          if (score(a) > score(c)) c = a;
       }
     }
     if (!made) {
@@ -118,10 +163,12 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     }
     c.id = std::to_string(d.channels.size() + 1);
     c.region = region.id;
-    const auto spacing = neighbour_spacing(c.points, c.bdm, W);
-    c.spacing_share = spacing_share_within(c.points, spacing, W, o.spacing_tolerance);
-    c.neighbour_share = neighbour_share(c.points, spacing);
-    c.min_self_distance_mm = min_nonadjacent_distance(c.points);
+    if (o.pattern == Pattern::kFermat) {
+      const auto spacing = neighbour_spacing(c.points, c.bdm, W);
+      c.spacing_share = spacing_share_within(c.points, spacing, W, o.spacing_tolerance);
+      c.neighbour_share = neighbour_share(c.points, spacing);
+      c.min_self_distance_mm = min_nonadjacent_distance(c.points);
+    }
     out.channel = c.id;
     out.status = "channel";
     out.uncovered_area_mm2 = c.area_inside_mm2;

@@ -15,6 +15,7 @@
 #include "core/decomposition.h"
 #include "core/mesh.h"
 #include "core/spiral.h"
+#include "core/winding_spiral.h"
 
 namespace spiralcool {
 
@@ -24,8 +25,16 @@ enum class Pattern {
   kFermat,  ///< in–out double spiral, both ends on the region's outermost contour
 };
 
+/// How a spiral's turns are laid between the contours.
+enum class Linking {
+  kDrag,     ///< §3.2: arc-length fractions of each contour, dragged across (spiral())
+  kWinding,  ///< level set of u − W·θ, θ a winding field (winding_spiral())
+  kBest,     ///< both, per region; the one with the better spacing share is kept
+};
+
 struct SurfacePipelineOptions {
   Pattern pattern = Pattern::kSpiral;
+  Linking linking = Linking::kBest;
   int refine = 3;                   ///< k of the BDM graph
   int max_depth = 16;               ///< decomposition bound: generations of splitting
   int max_regions = 512;            ///< decomposition bound: regions
@@ -52,6 +61,9 @@ struct ChannelAxis {
   double neighbour_share = 0;  ///< share of the length that has a neighbouring turn         ///<
                                ///< share of the length with neighbour spacing within tolerance
   double min_self_distance_mm = 0;  ///< smallest distance between non-adjacent segments
+  std::string linking;  ///< how its turns were laid: "drag", "winding, fixed boundary", "winding,
+                        ///< free boundary", "fermat"
+  double coverage_share = 0;  ///< of its region (own BDM > W/2): share within 0.6·W of the axis
   int drag_failures = 0;
 };
 

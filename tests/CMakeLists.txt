@@ -8,6 +8,7 @@ add_executable(core_tests
   core/boundary_distance_test.cpp
   core/contours_test.cpp
   core/spiral_test.cpp
+  core/winding_spiral_test.cpp
   core/fermat_test.cpp
   core/decomposition_test.cpp
   core/surface_pipeline_test.cpp

@@ -9,6 +9,7 @@
 #include "core/decomposition.h"
 #include "core/shapes.h"
 #include "core/spiral.h"
+#include "core/surface_pipeline.h"
 
 using namespace spiralcool;
 
@@ -91,6 +92,23 @@ void BM_DecompositionAndSpirals(benchmark::State& state) {
   state.counters["faces"] = static_cast<double>(lobes().n_faces());
 }
 BENCHMARK(BM_DecompositionAndSpirals)->Unit(benchmark::kMillisecond);
+
+// What `spiralcool spiral` runs per surface: BDM, decomposition, the three spiral candidates per
+// region (§3 dragging, winding field with fixed and with free boundary), their spacing and coverage
+// measures, and the checks.
+void BM_DesignSurface(benchmark::State& state) {
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 15.0;
+  size_t regions = 0;
+  for (auto _ : state) {
+    const auto d = design_surface(lobes(), o);
+    regions = d.decomposition.regions.size();
+    benchmark::DoNotOptimize(d.channels.data());
+  }
+  state.counters["regions"] = static_cast<double>(regions);
+  state.counters["faces"] = static_cast<double>(lobes().n_faces());
+}
+BENCHMARK(BM_DesignSurface)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -62,16 +62,38 @@ TEST(SurfacePipeline, DiskGetsOneChannel) {
 TEST(SurfacePipeline, DumbbellGetsTwoChannels) {
   expect_design({"dumbbell", make_dumbbell(50.0, 70.0, 16.0, {2.5, 0.2, 5}), 20.0, 2});
 }
-// Shapes whose regions are far from round: each region gets its channel, on the surface and free
-// of crossings, but the spacing and coverage targets are not met yet (measured figures in
-// docs/decomposition.md); the bounds below guard what holds today.
-TEST(SurfacePipeline, ComplexShapesGetAChannelPerRegion) {
-  const Case cases[] = {{"trefoil", make_trefoil(100.0, 0.15, {2.5, 0.2, 7}), 15.0, 3},
-                        {"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1},
-                        {"annulus", make_annulus(100.0, 40.0, {2.5, 0.2, 11}), 15.0, 1}};
-  // Not here yet: the plate with four holes, whose cut-open regions still give drag failures and
-  // crossing axes (docs/decomposition.md).
-  for (const Case& c : cases) {
+TEST(SurfacePipeline, LShapeIsEvenlySpaced) {
+  // §3's spiral keeps 76 % of the L's length within W ± 10 %; the winding-field candidate wins.
+  const Mesh l = make_l_shape(200.0, {2.5, 0.25, 9});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  const SurfaceDesign d = design_surface(l, o);
+  ASSERT_EQ(d.channels.size(), 1u);
+  EXPECT_GE(d.channels[0].spacing_share, 0.95);
+  EXPECT_EQ(d.channels[0].drag_failures, 0);
+  expect_on_surface_uncrossed(l, d, "L");
+}
+
+// Shapes whose regions are far from round: each region gets its channel, on the surface, free of
+// crossings and failed drags, but not every spacing and coverage target is met yet (measured
+// figures in docs/decomposition.md); the bounds below guard what holds today.
+TEST(SurfacePipeline, ComplexShapesGetAValidChannelPerRegion) {
+  struct Bound {
+    Case c;
+    double min_spacing, min_coverage;
+  };
+  const Bound cases[] = {
+      {{"trefoil", make_trefoil(100.0, 0.15, {2.5, 0.2, 7}), 15.0, 3}, 0.6, 0.9},
+      {{"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1}, 0.95, 0.85},
+      {{"annulus", make_annulus(100.0, 40.0, {2.5, 0.2, 11}), 15.0, 1}, 0.95, 0.85},
+      {{"plate with holes",
+        make_plate_with_holes(200.0, {{50, 50, 12}, {150, 60, 15}, {100, 140, 18}, {40, 160, 10}},
+                              {2.5, 0.2, 13}),
+        15.0, 2},
+       0.85,
+       0.65}};
+  for (const Bound& b : cases) {
+    const Case& c = b.c;
     SurfacePipelineOptions o;
     o.spiral.pitch_mm = c.pitch;
     const SurfaceDesign d = design_surface(c.mesh, o);
@@ -79,7 +101,11 @@ TEST(SurfacePipeline, ComplexShapesGetAChannelPerRegion) {
     for (const auto& out : d.outcomes)
       EXPECT_EQ(out.status, "channel") << c.name << " region " << out.region;
     expect_on_surface_uncrossed(c.mesh, d, c.name);
-    EXPECT_GE(d.coverage.share(), 0.80) << c.name;
+    for (const auto& ch : d.channels) {
+      EXPECT_EQ(ch.drag_failures, 0) << c.name << " channel " << ch.id;
+      EXPECT_GE(ch.spacing_share, b.min_spacing) << c.name << " channel " << ch.id;
+    }
+    EXPECT_GE(d.coverage.share(), b.min_coverage) << c.name;
   }
 }
 
