@@ -6,10 +6,13 @@
 
 #include "core/axis_quality.h"
 #include "core/contours.h"
+#include "core/winding_spiral.h"
 
 namespace spiralcool {
 
 namespace {
+FermatResult join_arms(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o,
+                       SpiralResult in, SpiralResult out);
 
 /// Keeps the first `turns` turns of an arm, ending on the contour where turn `turns` would start.
 void keep_turns(SpiralResult& arm, int turns) {
@@ -68,6 +71,16 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   arm_options.opposite_of = &starts;
   SpiralResult out = spiral(mesh, bdm, arm_options);
 
+  return join_arms(mesh, bdm, o, std::move(in), std::move(out));
+}
+
+namespace {
+/// Joins two arms that run from the outside in, ending on one contour at opposite points, by an
+/// S-turn; while the S-turn is tighter than min_radius_mm both arms give up their innermost turn.
+FermatResult join_arms(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o,
+                       SpiralResult in, SpiralResult out) {
+  const double W = o.pitch_mm;
+  FermatResult r;
   const ClosestPointQuery surface(mesh);
   const double l_avg = average_edge_length(mesh);
   for (int turns = std::min(in.turns(), out.turns()); turns >= 1; --turns) {
@@ -152,6 +165,66 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     return r;
   }
   return r;
+}
+}  // namespace
+
+FermatResult winding_fermat(const Mesh& mesh, const std::vector<double>& bdm,
+                            const SpiralOptions& o, const WindingFieldOptions& fo) {
+  const double W = o.pitch_mm;
+  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  const double P = 2.0 * W;
+  WindingFieldOptions field_options = fo;
+  if (field_options.plateau_mm < 0) field_options.plateau_mm = 0.25 * W;
+  const WindingField field = winding_field(mesh, bdm, field_options);
+  const double peak = *std::max_element(bdm.begin(), bdm.end());
+  // Arm A: u − 2W·θ from the inlet, where the seam crosses u = m. Arm B: the level W higher, half a
+  // turn behind, which crosses the seam at u ≈ m + W: traced from there inwards, and backwards out
+  // to u = m, where its end lies opposite A's inlet.
+  const auto inlet = seam_point(mesh, bdm, field, P, false, m);
+  if (!inlet) return FermatResult();
+  const auto across = seam_point(mesh, bdm, field, P, true, inlet->level + W);
+  if (!across) return FermatResult();
+  const double stop = peak - 0.05 * W;
+  LevelTrace a = trace_level(mesh, bdm, field, P, *inlet, true, stop, -1.0);
+  LevelTrace b_in = trace_level(mesh, bdm, field, P, *across, true, stop, -1.0);
+  LevelTrace b_out = trace_level(mesh, bdm, field, P, *across, false, stop, m);
+  if (!b_out.reached_stop) return FermatResult();
+  // Both arms as spirals of pitch 2W whose turn j ends on the contour u = m + 2W·j.
+  auto arm = [&](std::vector<SurfacePoint> pts, std::vector<double> u, int failures) {
+    SpiralResult s;
+    s.points = std::move(pts);
+    s.bdm = std::move(u);
+    s.drag_failures = failures;
+    s.turn_start.push_back(0);
+    for (size_t i = 0; i < s.bdm.size(); ++i)
+      if (s.bdm[i] >= m + P * static_cast<double>(s.turn_start.size()))
+        s.turn_start.push_back(static_cast<int>(i));
+    // The last entry is where the innermost contour is reached: the arm ends there, as fermat()'s
+    // arms do, and what runs on towards the centre is dropped.
+    if (s.turn_start.size() > 1) {
+      s.points.resize(s.turn_start.back() + 1);
+      s.bdm.resize(s.turn_start.back() + 1);
+      s.turn_start.pop_back();
+    } else {
+      s.turn_start.clear();
+    }
+    s.min_turn_radius_mm = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < s.turn_start.size(); ++k) {
+      const size_t to = k + 1 < s.turn_start.size() ? s.turn_start[k + 1] + 1 : s.points.size();
+      const double radius = min_circle_radius(s.points, s.turn_start[k], to);
+      if (std::isfinite(radius)) s.min_turn_radius_mm = std::min(s.min_turn_radius_mm, radius);
+    }
+    if (!std::isfinite(s.min_turn_radius_mm)) s.min_turn_radius_mm = 0;
+    return s;
+  };
+  std::vector<SurfacePoint> bp(b_out.points.rbegin(), b_out.points.rend());
+  std::vector<double> bu(b_out.bdm.rbegin(), b_out.bdm.rend());
+  bp.insert(bp.end(), b_in.points.begin() + 1, b_in.points.end());
+  bu.insert(bu.end(), b_in.bdm.begin() + 1, b_in.bdm.end());
+  SpiralResult in = arm(std::move(a.points), std::move(a.bdm), a.failures);
+  SpiralResult out = arm(std::move(bp), std::move(bu), b_in.failures + b_out.failures);
+  if (in.turns() < 1 || out.turns() < 1) return FermatResult();
+  return join_arms(mesh, bdm, o, std::move(in), std::move(out));
 }
 
 }  // namespace spiralcool

@@ -10,6 +10,7 @@
 
 #include "core/mesh.h"
 #include "core/spiral.h"
+#include "core/winding_spiral.h"
 
 namespace spiralcool {
 
@@ -34,5 +35,13 @@ struct FermatResult {
 /// is tighter than min_radius_mm both arms give up their innermost turn. Options are the spiral's;
 /// `pitch_mm` is the spacing W between neighbouring arms. \throw as spiral().
 FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& options);
+
+/// Fermat double spiral from a winding field (winding_spiral.h): the arms are the level sets
+/// u − 2W·θ ≡ c and c + W (mod 2W), so they interleave at spacing W by construction and never
+/// cross; both start on u = m half a turn apart, end on one contour u = m + 2W·k at opposite
+/// points, and are joined by the same S-turn as fermat()'s. Empty when the region holds no full
+/// double-pitch turn.
+FermatResult winding_fermat(const Mesh& mesh, const std::vector<double>& bdm,
+                            const SpiralOptions& options, const WindingFieldOptions& field = {});
 
 }  // namespace spiralcool

@@ -96,14 +96,38 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     ChannelAxis c;
     bool made = false;
     if (o.pattern == Pattern::kFermat) {
-      const FermatResult f = fermat(region.mesh.mesh, region.bdm, o.spiral);
-      made = f.made();
+      // Both Fermat constructions where the linking allows; the better spacing wins, a failed drag
+      // or a crossing disqualifies, as for spirals.
+      std::vector<ChannelAxis> found;
+      auto add = [&](const FermatResult& f, const char* linking) {
+        if (!f.made()) return;
+        ChannelAxis a = axis_from(f);
+        a.turns = f.turns;
+        a.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
+        a.end = SpiralEnd::kFermatCentre;
+        a.linking = linking;
+        const auto spacing = neighbour_spacing(a.points, a.bdm, W);
+        a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
+        a.neighbour_share = neighbour_share(a.points, spacing);
+        a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+        a.coverage_share =
+            coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
+        found.push_back(std::move(a));
+      };
+      if (o.linking != Linking::kWinding)
+        add(fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, drag");
+      if (o.linking != Linking::kDrag)
+        add(winding_fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, winding");
+      auto score = [&](const ChannelAxis& a) {
+        const double margin =
+            std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
+        return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
+      };
+      made = !found.empty();
       if (made) {
-        c = axis_from(f);
-        c.turns = f.turns;
-        c.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
-        c.end = SpiralEnd::kFermatCentre;
-        c.linking = "fermat";
+        c = found[0];
+        for (const auto& a : found)
+          if (score(a) > score(c)) c = a;
       }
     } else {
       auto candidate = [&](const SpiralResult& s, const char* linking) {
@@ -163,12 +187,6 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     }
     c.id = std::to_string(d.channels.size() + 1);
     c.region = region.id;
-    if (o.pattern == Pattern::kFermat) {
-      const auto spacing = neighbour_spacing(c.points, c.bdm, W);
-      c.spacing_share = spacing_share_within(c.points, spacing, W, o.spacing_tolerance);
-      c.neighbour_share = neighbour_share(c.points, spacing);
-      c.min_self_distance_mm = min_nonadjacent_distance(c.points);
-    }
     out.channel = c.id;
     out.status = "channel";
     out.uncovered_area_mm2 = c.area_inside_mm2;

@@ -218,6 +218,141 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
   return w;
 }
 
+namespace {
+
+/// Corners of face f and the level function u − P·θ at them, with the seam's jump.
+void level_at(const Mesh& mesh, const std::vector<double>& u, const WindingField& w, double P,
+              OpenMesh::FaceHandle f, std::array<int, 3>& c, std::array<double, 3>& val) {
+  c = corners_of(mesh, f);
+  for (int i = 0; i < 3; ++i)
+    val[i] = u[c[i]] - P * (w.theta[c[i]] + ((w.corner_jump[f.idx()] >> i) & 1));
+}
+
+}  // namespace
+
+std::optional<SeamPoint> seam_point(const Mesh& mesh, const std::vector<double>& u,
+                                    const WindingField& w, double pitch, bool by_level,
+                                    double value) {
+  for (size_t k = 0; k + 1 < w.seam.size(); ++k) {
+    const int a = w.seam[k], b = w.seam[k + 1];
+    const auto h = mesh.find_halfedge(mesh.vertex_handle(a), mesh.vertex_handle(b));
+    const auto right = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+    if (!right.is_valid()) continue;
+    std::array<int, 3> c{};
+    std::array<double, 3> val{};
+    level_at(mesh, u, w, pitch, right, c, val);
+    double ua = 0, ub = 0, va = 0, vb = 0;  // u and the level u − P·θ at the edge's ends
+    for (int i = 0; i < 3; ++i) {
+      if (c[i] == a) ua = u[a], va = val[i];
+      if (c[i] == b) ub = u[b], vb = val[i];
+    }
+    const double fa = by_level ? va : ua, fb = by_level ? vb : ub;
+    if (fa < value && fb >= value) {
+      SeamPoint p;
+      p.edge = k;
+      p.lambda = (value - fa) / (fb - fa);
+      p.level = va + p.lambda * (vb - va);
+      return p;
+    }
+  }
+  return std::nullopt;
+}
+
+LevelTrace trace_level(const Mesh& mesh, const std::vector<double>& u, const WindingField& w,
+                       double pitch, const SeamPoint& from, bool forward, double stop_above,
+                       double stop_below) {
+  LevelTrace t;
+  const int a = w.seam[from.edge], b = w.seam[from.edge + 1];
+  const auto hab = mesh.find_halfedge(mesh.vertex_handle(a), mesh.vertex_handle(b));
+  // Forwards the curve starts in the face right of the seam, where θ has its seam value;
+  // backwards in the face left of it, where the same point lies a pitch lower.
+  auto f = mesh.face_handle(forward ? mesh.opposite_halfedge_handle(hab) : hab);
+  if (!f.is_valid()) return t;
+  std::array<int, 3> c{};
+  std::array<double, 3> val{};
+  level_at(mesh, u, w, pitch, f, c, val);
+  const double merge = 0.05 * average_edge_length(mesh);
+  auto push = [&](OpenMesh::FaceHandle face, const Vec3& p, double value) {
+    // A crossing next to a vertex lands within a hair of the previous one: keep one of them.
+    if (!t.points.empty() && (t.points.back().position - p).norm() < merge) return;
+    SurfacePoint sp;
+    sp.face = face.idx();
+    sp.position = p;
+    sp.barycentric = barycentric_in_face(mesh, face, p);
+    t.points.push_back(sp);
+    t.bdm.push_back(value);
+  };
+  const Vec3 pa = mesh.point(mesh.vertex_handle(a)), pb = mesh.point(mesh.vertex_handle(b));
+  push(f, pa + from.lambda * (pb - pa), u[a] + from.lambda * (u[b] - u[a]));
+  double level = from.level - (forward ? 0.0 : pitch);
+  int entry_a = a, entry_b = b;  // the edge the curve came in through
+  double top = 0;
+  for (double x : u) top = std::max(top, x);
+  const size_t max_steps = static_cast<size_t>(mesh.n_faces() * (top / pitch + 3.0)) + 16;
+  for (size_t step = 0; step < max_steps; ++step) {
+    // Leave the face through the other edge whose ends lie on either side of the level (a corner
+    // exactly on it counts as above, so one such edge always exists when the entry edge is one).
+    int ex = -1, ey = -1;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      const bool entry =
+          (c[i] == entry_a && c[j] == entry_b) || (c[i] == entry_b && c[j] == entry_a);
+      if (!entry && (val[i] >= level) != (val[j] >= level)) {
+        ex = i;
+        ey = j;
+      }
+    }
+    if (ex < 0) {
+      ++t.failures;
+      break;
+    }
+    const double s = (level - val[ex]) / (val[ey] - val[ex]);
+    const Vec3 px = mesh.point(mesh.vertex_handle(c[ex])),
+               py = mesh.point(mesh.vertex_handle(c[ey]));
+    const double value = u[c[ex]] + s * (u[c[ey]] - u[c[ex]]);
+    if (value <= stop_below && !t.points.empty()) {
+      // Backwards: end exactly where the curve comes down to stop_below.
+      const Vec3 q = t.points.back().position, p = px + s * (py - px);
+      const double vq = t.bdm.back();
+      const double k = vq > value ? (vq - stop_below) / (vq - value) : 1.0;
+      push(f, q + k * (p - q), stop_below);
+      t.reached_stop = true;
+      break;
+    }
+    push(f, px + s * (py - px), value);
+    if (value >= stop_above) {
+      t.reached_stop = true;
+      break;
+    }
+    const auto h = mesh.find_halfedge(mesh.vertex_handle(c[ex]), mesh.vertex_handle(c[ey]));
+    const auto g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+    if (!g.is_valid()) break;  // the boundary: the field gives no further turn
+    std::array<int, 3> cg{};
+    std::array<double, 3> vg{};
+    level_at(mesh, u, w, pitch, g, cg, vg);
+    if (cg[0] == w.peak || cg[1] == w.peak || cg[2] == w.peak) {
+      t.reached_stop = true;
+      break;
+    }
+    int gx = 0, gy = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (cg[i] == c[ex]) gx = i;
+      if (cg[i] == c[ey]) gy = i;
+    }
+    const double next = vg[gx] + s * (vg[gy] - vg[gx]);
+    // Crossing the seam changes the level by a pitch: a turn ends there.
+    if (std::abs(next - level) > 0.5 * pitch)
+      t.seam_crossings.push_back(static_cast<int>(t.points.size() - 1));
+    level = next;
+    entry_a = c[ex];
+    entry_b = c[ey];
+    f = g;
+    c = cg;
+    val = vg;
+  }
+  return t;
+}
+
 SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, const SpiralOptions& o,
                             const WindingFieldOptions& fo) {
   if (!(o.pitch_mm > 0))
@@ -230,111 +365,20 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
 
   SpiralResult r;
   const double peak = *std::max_element(u.begin(), u.end());
-  const double stop = peak - 0.05 * W;
-  if (!(peak > m)) {
-    r.end = SpiralEnd::kNoContour;
-    r.end_value_mm = m;
+  r.end = SpiralEnd::kNoContour;
+  r.end_value_mm = m;
+  const auto inlet = peak > m ? seam_point(mesh, u, field, W, false, m) : std::nullopt;
+  if (!inlet) {
     r.area_inside_mm2 = area_above(mesh, u, m);
     return r;
   }
-  // The inlet: where the seam first climbs through u = m.
-  size_t k = 0;
-  while (k + 1 < field.seam.size() && !(u[field.seam[k + 1]] >= m)) ++k;
-  if (k + 1 >= field.seam.size()) {
-    r.end = SpiralEnd::kNoContour;
-    return r;
-  }
-  const int a = field.seam[k], b = field.seam[k + 1];
-  const auto hab = mesh.find_halfedge(mesh.vertex_handle(a), mesh.vertex_handle(b));
-  // The face right of the seam edge, where θ starts from its seam value.
-  auto f = mesh.face_handle(mesh.opposite_halfedge_handle(hab));
-  if (!f.is_valid()) {
-    r.end = SpiralEnd::kNoContour;
-    return r;
-  }
-  auto F = [&](OpenMesh::FaceHandle face, std::array<int, 3>& c, std::array<double, 3>& val) {
-    c = corners_of(mesh, face);
-    for (int i = 0; i < 3; ++i)
-      val[i] = u[c[i]] - W * (field.theta[c[i]] + ((field.corner_jump[face.idx()] >> i) & 1));
-  };
-  auto touches_peak = [&](const std::array<int, 3>& c) {
-    return c[0] == field.peak || c[1] == field.peak || c[2] == field.peak;
-  };
-  std::array<int, 3> c{};
-  std::array<double, 3> val{};
-  F(f, c, val);
-  const double lambda0 = std::clamp((m - u[a]) / (u[b] - u[a]), 0.0, 1.0);
-  const Vec3 pa = mesh.point(mesh.vertex_handle(a)), pb = mesh.point(mesh.vertex_handle(b));
-  int ia = 0, ib = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (c[i] == a) ia = i;
-    if (c[i] == b) ib = i;
-  }
-  double level = val[ia] + lambda0 * (val[ib] - val[ia]);
-  const double merge = 0.05 * average_edge_length(mesh);
-  auto push = [&](OpenMesh::FaceHandle face, const Vec3& p, double value) {
-    // A crossing next to a vertex lands within a hair of the previous one: keep one of them.
-    if (!r.points.empty() && (r.points.back().position - p).norm() < merge) return;
-    SurfacePoint sp;
-    sp.face = face.idx();
-    sp.position = p;
-    sp.barycentric = barycentric_in_face(mesh, face, p);
-    r.points.push_back(sp);
-    r.bdm.push_back(value);
-  };
-  push(f, pa + lambda0 * (pb - pa), m);
+  LevelTrace t = trace_level(mesh, u, field, W, *inlet, true, peak - 0.05 * W, -1.0);
+  r.points = std::move(t.points);
+  r.bdm = std::move(t.bdm);
+  r.drag_failures = t.failures;
   r.turn_start.push_back(0);
-  int entry_a = a, entry_b = b;  // the edge the curve came in through
-  const double turns_bound = peak / W + 3.0;
-  const size_t max_steps = static_cast<size_t>(mesh.n_faces() * turns_bound) + 16;
+  for (int i : t.seam_crossings) r.turn_start.push_back(i);
   r.end = SpiralEnd::kPeak;
-  for (size_t step = 0; step < max_steps; ++step) {
-    // Leave the face through the other edge whose ends lie on either side of the level (a corner
-    // exactly on it counts as above, so one such edge always exists when the entry edge is one).
-    int ex = -1, ey = -1;
-    for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
-      const bool same_as_entry =
-          (c[i] == entry_a && c[j] == entry_b) || (c[i] == entry_b && c[j] == entry_a);
-      if (same_as_entry) continue;
-      if ((val[i] >= level) != (val[j] >= level)) {
-        ex = i;
-        ey = j;
-      }
-    }
-    if (ex < 0) {
-      ++r.drag_failures;
-      break;
-    }
-    const double t = (level - val[ex]) / (val[ey] - val[ex]);
-    const Vec3 px = mesh.point(mesh.vertex_handle(c[ex])),
-               py = mesh.point(mesh.vertex_handle(c[ey]));
-    const Vec3 p = px + t * (py - px);
-    const double value = u[c[ex]] + t * (u[c[ey]] - u[c[ex]]);
-    push(f, p, value);
-    if (value >= stop) break;
-    const auto h = mesh.find_halfedge(mesh.vertex_handle(c[ex]), mesh.vertex_handle(c[ey]));
-    const auto g = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-    if (!g.is_valid()) break;  // reached the boundary: the field gives no further turn
-    std::array<int, 3> cg{};
-    std::array<double, 3> vg{};
-    F(g, cg, vg);
-    if (touches_peak(cg)) break;
-    int gx = 0, gy = 0;
-    for (int i = 0; i < 3; ++i) {
-      if (cg[i] == c[ex]) gx = i;
-      if (cg[i] == c[ey]) gy = i;
-    }
-    const double next = vg[gx] + t * (vg[gy] - vg[gx]);
-    // Crossing the seam forwards raises the level by W: a new turn starts here.
-    if (next > level + 0.5 * W) r.turn_start.push_back(static_cast<int>(r.points.size() - 1));
-    level = next;
-    entry_a = c[ex];
-    entry_b = c[ey];
-    f = g;
-    c = cg;
-    val = vg;
-  }
   if (!o.finish_at_peak && r.turn_start.size() > 1) {
     // End on the last seam crossing, as the paper's spiral ends on its innermost contour.
     const size_t last = r.turn_start.back();
@@ -346,14 +390,14 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
 
   // Turns tighter than the minimum radius are dropped, the spiral ending where they would start.
   r.min_turn_radius_mm = std::numeric_limits<double>::infinity();
-  for (size_t t = 0; t < r.turn_start.size(); ++t) {
-    const size_t from = r.turn_start[t];
-    const size_t to = t + 1 < r.turn_start.size() ? r.turn_start[t + 1] + 1 : r.points.size();
+  for (size_t k = 0; k < r.turn_start.size(); ++k) {
+    const size_t from = r.turn_start[k];
+    const size_t to = k + 1 < r.turn_start.size() ? r.turn_start[k + 1] + 1 : r.points.size();
     const double radius = min_circle_radius(r.points, from, to);
     if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
       r.points.resize(from + 1);
       r.bdm.resize(from + 1);
-      r.turn_start.resize(t);
+      r.turn_start.resize(k);
       r.end = SpiralEnd::kMinRadius;
       break;
     }

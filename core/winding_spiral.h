@@ -51,6 +51,35 @@ struct WindingField {
 WindingField winding_field(const Mesh& mesh, const std::vector<double>& bdm,
                            const WindingFieldOptions& options = {});
 
+/// A point on the seam: at fraction `lambda` of its edge (seam[edge], seam[edge + 1]), where the
+/// level function u − P·θ, on the seam's right side, takes the value `level`.
+struct SeamPoint {
+  size_t edge = 0;
+  double lambda = 0;
+  double level = 0;
+};
+
+/// The first point, from the boundary, where the seam rises through `value`: of u, or with
+/// by_level of the level function u − pitch·θ on its right side. None when it never does.
+std::optional<SeamPoint> seam_point(const Mesh& mesh, const std::vector<double>& bdm,
+                                    const WindingField& field, double pitch, bool by_level,
+                                    double value);
+
+/// One level curve of u − pitch·θ, followed face by face from a seam point: forwards (into the face
+/// right of the seam, θ growing, u climbing a pitch per turn) or backwards. It ends where u reaches
+/// stop_above, or — backwards — comes down to stop_below (ending exactly there), on entering a
+/// face round the field's centre, or at the boundary.
+struct LevelTrace {
+  std::vector<SurfacePoint> points;
+  std::vector<double> bdm;          ///< u at each point
+  std::vector<int> seam_crossings;  ///< indices of the points where the curve crosses the seam
+  bool reached_stop = false;        ///< ended at a stop value or at the centre
+  int failures = 0;                 ///< stopped on a degenerate face (should be 0)
+};
+LevelTrace trace_level(const Mesh& mesh, const std::vector<double>& bdm, const WindingField& field,
+                       double pitch, const SeamPoint& from, bool forward, double stop_above,
+                       double stop_below);
+
 /// The spiral u − W·θ ≡ m (mod W) traced face by face from the seam's crossing of u = m (the
 /// inlet) towards the peak; a turn ends where the curve crosses the seam. It ends 0.05·W below
 /// the peak's value, or before a turn whose radius falls below min_radius_mm. Options as spiral();

@@ -364,3 +364,19 @@ TEST(Cli, ReplacesAnOlderResultWhole) {
   EXPECT_FALSE(fs::exists(out / "stale.txt"));
   EXPECT_TRUE(fs::exists(out / "report.json"));
 }
+
+TEST(Cli, LinkingIsChosenAndReported) {
+  const fs::path out = scratch() / "linking_out";
+  Outcome r =
+      run("spiral " + disk_obj().string() + " --pitch 10 --linking winding --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["inputs"]["linking"], "winding");
+  ASSERT_EQ(report["channels"].size(), 1u);
+  EXPECT_EQ(report["channels"][0]["linking"].get<std::string>().rfind("winding", 0), 0u);
+  const fs::path bad = scratch() / "linking_bad";
+  r = run("spiral " + disk_obj().string() + " --pitch 10 --linking sideways --out " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--linking sideways"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(bad));
+}

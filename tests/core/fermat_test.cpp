@@ -77,3 +77,23 @@ TEST(Fermat, STurnRespectsTheMinimumRadius) {
   EXPECT_NEAR(f.end_value_mm, 65.0, 1e-9);
   EXPECT_NEAR(f.area_inside_mm2, M_PI * 35 * 35, 0.03 * M_PI * 35 * 35);
 }
+
+TEST(Fermat, WindingArmsInterleaveWithBothEndsOnTheOutermostContour) {
+  const Mesh dome = make_default_dome();
+  const auto bdm = boundary_distance(dome).distance;
+  SpiralOptions o;
+  o.pitch_mm = 20.0;
+  const FermatResult f = winding_fermat(dome, bdm, o);
+  ASSERT_TRUE(f.made());
+  EXPECT_GE(f.turns, 4);
+  EXPECT_EQ(f.drag_failures, 0);
+  EXPECT_NEAR(f.bdm.front(), 10.0, 1e-9);  // inlet on u = m
+  EXPECT_NEAR(f.bdm.back(), 10.0, 1e-9);   // and so is the outlet
+  std::vector<Vec3> p;
+  for (const auto& q : f.points) p.push_back(q.position);
+  const auto dist = distance_to_mesh(dome, p);
+  for (size_t i = 0; i < dist.size(); ++i) ASSERT_LT(dist[i], 1e-9 * 500) << "point " << i;
+  EXPECT_GT(min_nonadjacent_distance(p), 1e-3);
+  const auto spacing = neighbour_spacing(p, f.bdm, 20.0);
+  EXPECT_GE(spacing_share_within(p, spacing, 20.0, 0.1), 0.95);
+}
