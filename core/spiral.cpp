@@ -336,6 +336,13 @@ TurnParam carried_param(const Loop& outer, double u_out, const TurnParam& param,
 
 }  // namespace
 
+std::vector<Vec3> positions(const std::vector<SurfacePoint>& points) {
+  std::vector<Vec3> p;
+  p.reserve(points.size());
+  for (const auto& q : points) p.push_back(q.position);
+  return p;
+}
+
 // q samples ≈ 30° apart: wide enough that the BDM's small ripples (a few hundredths of a mm) do
 // not pass for curvature.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to) {

@@ -80,6 +80,9 @@ struct SpiralResult {
 ///        at these levels); the message names the level and the loop count.
 SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& options);
 
+/// The positions of surface points, in order: an axis as a polyline.
+std::vector<Vec3> positions(const std::vector<SurfacePoint>& points);
+
 /// Tightest radius (mm) of the circle through points j−q, j, j+q of pts[from, to), with q = 1/12 of
 /// the stretch (≈ 30° on a turn); +inf on a straight stretch.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to);

@@ -44,7 +44,7 @@ namespace {
 template <class Result>
 ChannelAxis axis_from(const Result& r) {
   ChannelAxis c;
-  for (const auto& p : r.points) c.points.push_back(p.position);
+  c.points = positions(r.points);
   c.bdm = r.bdm;
   c.length_mm = r.length_mm;
   c.end_value_mm = r.end_value_mm;
@@ -93,68 +93,49 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       d.outcomes.push_back(out);
       continue;
     }
-    ChannelAxis c;
-    bool made = false;
+    // Every candidate channel is measured alike: spacing, crossings and its region's coverage.
+    auto measure = [&](ChannelAxis a, const char* linking) {
+      a.linking = linking;
+      const auto spacing = neighbour_spacing(a.points, a.bdm, W);
+      a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
+      a.neighbour_share = neighbour_share(a.points, spacing);
+      a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+      a.coverage_share =
+          coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
+      return a;
+    };
+    // The candidate farthest from failing its worse target (spacing or coverage) wins; a failed
+    // drag or trace, or an axis crossing itself, disqualifies.
+    auto score = [&](const ChannelAxis& a) {
+      const double margin =
+          std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
+      return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
+    };
+    std::vector<ChannelAxis> found;
     if (o.pattern == Pattern::kFermat) {
-      // Both Fermat constructions where the linking allows; the better spacing wins, a failed drag
-      // or a crossing disqualifies, as for spirals.
-      std::vector<ChannelAxis> found;
       auto add = [&](const FermatResult& f, const char* linking) {
         if (!f.made()) return;
         ChannelAxis a = axis_from(f);
         a.turns = f.turns;
         a.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
         a.end = SpiralEnd::kFermatCentre;
-        a.linking = linking;
-        const auto spacing = neighbour_spacing(a.points, a.bdm, W);
-        a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
-        a.neighbour_share = neighbour_share(a.points, spacing);
-        a.min_self_distance_mm = min_nonadjacent_distance(a.points);
-        a.coverage_share =
-            coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
-        found.push_back(std::move(a));
+        found.push_back(measure(std::move(a), linking));
       };
       if (o.linking != Linking::kWinding)
         add(fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, drag");
       if (o.linking != Linking::kDrag)
         add(winding_fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, winding");
-      auto score = [&](const ChannelAxis& a) {
-        const double margin =
-            std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
-        return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
-      };
-      made = !found.empty();
-      if (made) {
-        c = found[0];
-        for (const auto& a : found)
-          if (score(a) > score(c)) c = a;
-      }
     } else {
-      auto candidate = [&](const SpiralResult& s, const char* linking) {
+      auto add = [&](const SpiralResult& s, const char* linking) {
         ChannelAxis a = axis_from(s);
-        a.linking = linking;
         a.turns = s.turns();
         a.min_turn_radius_mm = s.min_turn_radius_mm;
         a.end = s.end;
-        const auto spacing = neighbour_spacing(a.points, a.bdm, W);
-        a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
-        a.neighbour_share = neighbour_share(a.points, spacing);
-        a.min_self_distance_mm = min_nonadjacent_distance(a.points);
-        a.coverage_share =
-            coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
-        return a;
+        found.push_back(measure(std::move(a), linking));
       };
-      // The candidate farthest from failing its worse target (spacing or coverage) wins; a failed
-      // drag or trace, or an axis crossing itself, disqualifies.
-      auto score = [&](const ChannelAxis& a) {
-        const double margin =
-            std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
-        return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
-      };
-      std::vector<ChannelAxis> found;
       if (o.linking != Linking::kWinding) {
         const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
-        if (!s.points.empty() && s.turns() > 0) found.push_back(candidate(s, "drag"));
+        if (!s.points.empty() && s.turns() > 0) add(s, "drag");
       }
       // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
       // for a channel, whichever linking lays it.
@@ -168,16 +149,16 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
           wo.fix_boundary = fixed;
           const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, o.spiral, wo);
           if (s.turns() > 0 && s.length_mm > 2.0 * W)
-            found.push_back(
-                candidate(s, fixed ? "winding, fixed boundary" : "winding, free boundary"));
+            add(s, fixed ? "winding, fixed boundary" : "winding, free boundary");
         }
       }
-      made = !found.empty();
-      if (made) {
-        c = found[0];
-        for (const auto& a : found)
-          if (score(a) > score(c)) c = a;
-      }
+    }
+    const bool made = !found.empty();
+    ChannelAxis c;
+    if (made) {
+      c = found[0];
+      for (const auto& a : found)
+        if (score(a) > score(c)) c = a;
     }
     if (!made) {
       out.status = "too small";

@@ -9,12 +9,6 @@
 using namespace spiralcool;
 
 namespace {
-std::vector<Vec3> positions(const FermatResult& f) {
-  std::vector<Vec3> p;
-  for (const auto& q : f.points) p.push_back(q.position);
-  return p;
-}
-
 void expect_fermat(const Mesh& mesh, double pitch, double min_radius, const char* name) {
   const auto bdm = boundary_distance(mesh);
   SpiralOptions o;
@@ -24,7 +18,7 @@ void expect_fermat(const Mesh& mesh, double pitch, double min_radius, const char
   ASSERT_TRUE(f.made()) << name;
   EXPECT_GE(f.turns, 2) << name;
   EXPECT_EQ(f.drag_failures, 0) << name;
-  const auto axis = positions(f);
+  const auto axis = positions(f.points);
   // Inlet and outlet both on the outermost contour, BDM = W/2, at opposite sides.
   EXPECT_NEAR(f.bdm.front(), 0.5 * pitch, 1e-9) << name;
   EXPECT_NEAR(f.bdm.back(), 0.5 * pitch, 1e-9) << name;
@@ -89,8 +83,7 @@ TEST(Fermat, WindingArmsInterleaveWithBothEndsOnTheOutermostContour) {
   EXPECT_EQ(f.drag_failures, 0);
   EXPECT_NEAR(f.bdm.front(), 10.0, 1e-9);  // inlet on u = m
   EXPECT_NEAR(f.bdm.back(), 10.0, 1e-9);   // and so is the outlet
-  std::vector<Vec3> p;
-  for (const auto& q : f.points) p.push_back(q.position);
+  const auto p = positions(f.points);
   const auto dist = distance_to_mesh(dome, p);
   for (size_t i = 0; i < dist.size(); ++i) ASSERT_LT(dist[i], 1e-9 * 500) << "point " << i;
   EXPECT_GT(min_nonadjacent_distance(p), 1e-3);

@@ -14,12 +14,6 @@ using namespace spiralcool;
 
 namespace {
 
-std::vector<Vec3> positions(const SpiralResult& s) {
-  std::vector<Vec3> p;
-  for (const auto& q : s.points) p.push_back(q.position);
-  return p;
-}
-
 /// The quality figures the foundation issue asks for, on one surface.
 void expect_quality(const Mesh& mesh, double pitch, const char* name) {
   const auto bdm = boundary_distance(mesh);
@@ -28,7 +22,7 @@ void expect_quality(const Mesh& mesh, double pitch, const char* name) {
   const auto s = spiral(mesh, bdm.distance, o);
   ASSERT_GT(s.turns(), 3) << name;
   EXPECT_EQ(s.drag_failures, 0) << name;
-  const auto axis = positions(s);
+  const auto axis = positions(s.points);
 
   // Every point on the surface, checked by an independent closest-point query.
   const double size = bounding_box_diagonal(mesh);

@@ -12,12 +12,6 @@ using namespace spiralcool;
 
 namespace {
 
-std::vector<Vec3> positions(const SpiralResult& s) {
-  std::vector<Vec3> p;
-  for (const auto& q : s.points) p.push_back(q.position);
-  return p;
-}
-
 /// The field interpolated at a spiral point, with the seam's jump of the point's face.
 double field_at(const Mesh& mesh, const WindingField& w, const std::vector<double>& u,
                 const SurfacePoint& p, double W) {
@@ -73,7 +67,7 @@ TEST(WindingSpiral, DiskSpiralIsALevelSetOnTheSurface) {
     ASSERT_NEAR(F - F0, k * W, 1e-6) << "point " << i;
   }
   // On the mesh, by an independent closest-point query, and never crossing itself.
-  const auto axis = positions(s);
+  const auto axis = positions(s.points);
   const auto dist = distance_to_mesh(disk, axis);
   for (size_t i = 0; i < dist.size(); ++i) ASSERT_LT(dist[i], 1e-9 * 200) << "point " << i;
   EXPECT_GT(min_nonadjacent_distance(axis), 1e-3);
@@ -96,7 +90,7 @@ TEST(WindingSpiral, LShapeKeepsTurnsAPitchApart) {
   wo.fix_boundary = false;
   const SpiralResult s = winding_spiral(l, u, o, wo);
   ASSERT_GE(s.turns(), 2);
-  const auto axis = positions(s);
+  const auto axis = positions(s.points);
   const auto spacing = neighbour_spacing(axis, s.bdm, W);
   const double share = spacing_share_within(axis, spacing, W, 0.1);
   ::testing::Test::RecordProperty("l_spacing_share", std::to_string(share));
