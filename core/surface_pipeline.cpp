@@ -144,12 +144,19 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       // rarely does better, and its solve costs more than the whole spiral.
       const bool drag_passes = !found.empty() && score(found[0]) >= 0;
       if (o.linking != Linking::kDrag && room && !drag_passes) {
-        for (bool fixed : {true, false}) {
+        struct Variant {
+          bool fixed;
+          double climb;
+          const char* name;
+        };
+        for (const Variant& v : {Variant{true, 0.0, "winding, even climb"},
+                                 Variant{true, 3.0 * W, "winding, lane change"},
+                                 Variant{false, 0.0, "winding, free boundary"}}) {
           WindingFieldOptions wo;
-          wo.fix_boundary = fixed;
+          wo.fix_boundary = v.fixed;
+          wo.climb_mm = v.climb;
           const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, o.spiral, wo);
-          if (s.turns() > 0 && s.length_mm > 2.0 * W)
-            add(s, fixed ? "winding, fixed boundary" : "winding, free boundary");
+          if (s.turns() > 0 && s.length_mm > 2.0 * W) add(s, v.name);
         }
       }
     }

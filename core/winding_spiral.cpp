@@ -173,7 +173,9 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
     double s = 0;
     for (size_t i = loop.size() - 1; i > 0; --i) {
       s += step[i];
-      w.theta[loop[i]] = s / total;
+      // With a climb length, θ stays 0 round the boundary and climbs to 1 over its last stretch.
+      const double climb = o.climb_mm > 0 ? std::min(o.climb_mm, total) : total;
+      w.theta[loop[i]] = std::max(0.0, (s - (total - climb)) / climb);
       fixed[loop[i]] = 1;
     }
   }

@@ -27,6 +27,11 @@ struct WindingFieldOptions {
   /// climbs evenly round the boundary (as in §3); false: θ is free there too, and may gather its
   /// climb where the contours bend, which keeps neighbouring turns parallel on long, thin regions.
   bool fix_boundary = true;
+  /// With fix_boundary: the length (mm) of boundary, just before the seam's foot, over which θ
+  /// climbs from 0 to 1; elsewhere it is 0, so every turn runs along its contour and changes to
+  /// the next one only there, like a contour-parallel path with a lane change. 0: the whole
+  /// boundary, θ climbing evenly (§3).
+  double climb_mm = 0;
 };
 
 /// θ per vertex, with the seam: a path of vertices down u's steepest edges from the middle of its
