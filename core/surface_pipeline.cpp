@@ -144,19 +144,18 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       // rarely does better, and its solve costs more than the whole spiral.
       const bool drag_passes = !found.empty() && score(found[0]) >= 0;
       if (o.linking != Linking::kDrag && room && !drag_passes) {
-        struct Variant {
-          bool fixed;
-          double climb;
-          const char* name;
-        };
-        for (const Variant& v : {Variant{true, 0.0, "winding, even climb"},
-                                 Variant{true, 3.0 * W, "winding, lane change"},
-                                 Variant{false, 0.0, "winding, free boundary"}}) {
-          WindingFieldOptions wo;
-          wo.fix_boundary = v.fixed;
-          wo.climb_mm = v.climb;
-          const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, o.spiral, wo);
-          if (s.turns() > 0 && s.length_mm > 2.0 * W) add(s, v.name);
+        // Even climb and lane change share their matrix: one factorisation for both.
+        WindingFieldOptions wo;
+        wo.plateau_mm = 0.25 * W;
+        std::vector<WindingField> fields =
+            winding_fields(region.mesh.mesh, region.bdm, wo, {0.0, 3.0 * W});
+        wo.fix_boundary = false;
+        fields.push_back(winding_field(region.mesh.mesh, region.bdm, wo));
+        const char* names[] = {"winding, even climb", "winding, lane change",
+                               "winding, free boundary"};
+        for (size_t k = 0; k < fields.size(); ++k) {
+          const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, fields[k], o.spiral);
+          if (s.turns() > 0 && s.length_mm > 2.0 * W) add(s, names[k]);
         }
       }
     }

@@ -105,6 +105,12 @@ int ridge_middle(const Mesh& mesh, const std::vector<double>& u, double plateau)
 
 WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
                            const WindingFieldOptions& o) {
+  return std::move(winding_fields(mesh, u, o, {o.climb_mm}).front());
+}
+
+std::vector<WindingField> winding_fields(const Mesh& mesh, const std::vector<double>& u,
+                                         const WindingFieldOptions& o,
+                                         const std::vector<double>& climbs_mm) {
   if (u.size() != mesh.n_vertices())
     throw InputError("winding field: the BDM has " + std::to_string(u.size()) + " values for " +
                      std::to_string(mesh.n_vertices()) + " vertices");
@@ -154,10 +160,13 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
   }
 
   // Fixed boundary: θ is the arc-length fraction from the seam's foot, counter-clockwise (the
-  // faces' orientation), so the outermost turn climbs evenly as §3's first turn does. Boundary
-  // halfedges run clockwise: collect the loop, then walk it backwards.
+  // faces' orientation), so the outermost turn climbs evenly as §3's first turn does; with a climb
+  // length it stays 0 round the boundary and climbs to 1 over the last stretch. Boundary halfedges
+  // run clockwise: collect the loop, then walk it backwards.
+  const size_t nk = climbs_mm.size();
   std::vector<char> fixed(nv, 0);
   fixed[start] = 1;  // θ = 0 there in either case
+  std::vector<std::vector<double>> given(nk, std::vector<double>(nv, 0.0));
   if (o.fix_boundary) {
     std::vector<int> loop;
     std::vector<double> step;
@@ -173,19 +182,21 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
     double s = 0;
     for (size_t i = loop.size() - 1; i > 0; --i) {
       s += step[i];
-      // With a climb length, θ stays 0 round the boundary and climbs to 1 over its last stretch.
-      const double climb = o.climb_mm > 0 ? std::min(o.climb_mm, total) : total;
-      w.theta[loop[i]] = std::max(0.0, (s - (total - climb)) / climb);
       fixed[loop[i]] = 1;
+      for (size_t k = 0; k < nk; ++k) {
+        const double climb = climbs_mm[k] > 0 ? std::min(climbs_mm[k], total) : total;
+        given[k][loop[i]] = std::max(0.0, (s - (total - climb)) / climb);
+      }
     }
   }
-  // Unknowns: every vertex not fixed, but the peak.
+  // Unknowns: every vertex not fixed, but the peak. One matrix; a right-hand side per climb.
   std::vector<int> index(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
     if (!fixed[v] && v != w.peak) index[v] = n++;
   std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd rhs =
+      Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(std::max<size_t>(nk, 1)));
   for (auto f : mesh.faces()) {
     const auto c = corners_of(mesh, f);
     if (c[0] == w.peak || c[1] == w.peak || c[2] == w.peak) continue;
@@ -204,7 +215,8 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
       if (index[c[i]] < 0) continue;
       for (int j = 0; j < 3; ++j) {
         const double jump = (w.corner_jump[f.idx()] >> j) & 1;
-        rhs[index[c[i]]] -= S[i][j] * (jump + (fixed[c[j]] ? w.theta[c[j]] : 0.0));
+        for (size_t k = 0; k < nk; ++k)
+          rhs(index[c[i]], k) -= S[i][j] * (jump + (fixed[c[j]] ? given[k][c[j]] : 0.0));
         if (index[c[j]] >= 0) triplets.emplace_back(index[c[i]], index[c[j]], S[i][j]);
       }
     }
@@ -214,10 +226,14 @@ WindingField winding_field(const Mesh& mesh, const std::vector<double>& u,
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
   if (solver.info() != Eigen::Success)
     throw DesignError("winding field: the system could not be factored");
-  const Eigen::VectorXd x = solver.solve(rhs);
-  for (int v = 0; v < nv; ++v)
-    if (index[v] >= 0) w.theta[v] = x[index[v]];
-  return w;
+  std::vector<WindingField> fields(nk, w);
+  for (size_t k = 0; k < nk; ++k) {
+    const Eigen::VectorXd x = solver.solve(rhs.col(static_cast<Eigen::Index>(k)));
+    fields[k].theta = given[k];
+    for (int v = 0; v < nv; ++v)
+      if (index[v] >= 0) fields[k].theta[v] = x[index[v]];
+  }
+  return fields;
 }
 
 namespace {
@@ -364,6 +380,15 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
   WindingFieldOptions field_options = fo;
   if (field_options.plateau_mm < 0) field_options.plateau_mm = 0.25 * W;
   const WindingField field = winding_field(mesh, u, field_options);
+  return winding_spiral(mesh, u, field, o);
+}
+
+SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
+                            const WindingField& field, const SpiralOptions& o) {
+  if (!(o.pitch_mm > 0))
+    throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
+  const double W = o.pitch_mm;
+  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
 
   SpiralResult r;
   const double peak = *std::max_element(u.begin(), u.end());

@@ -56,6 +56,12 @@ struct WindingField {
 WindingField winding_field(const Mesh& mesh, const std::vector<double>& bdm,
                            const WindingFieldOptions& options = {});
 
+/// The fields for several climb lengths (WindingFieldOptions::climb_mm, which is ignored) from one
+/// factorisation: they differ only in their boundary values.
+std::vector<WindingField> winding_fields(const Mesh& mesh, const std::vector<double>& bdm,
+                                         const WindingFieldOptions& options,
+                                         const std::vector<double>& climbs_mm);
+
 /// A point on the seam: at fraction `lambda` of its edge (seam[edge], seam[edge + 1]), where the
 /// level function u − P·θ, on the seam's right side, takes the value `level`.
 struct SeamPoint {
@@ -93,5 +99,9 @@ LevelTrace trace_level(const Mesh& mesh, const std::vector<double>& bdm, const W
 SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& bdm,
                             const SpiralOptions& options,
                             const WindingFieldOptions& field_options = {});
+
+/// The same, on a field already solved (its plateau is the caller's choice).
+SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& bdm,
+                            const WindingField& field, const SpiralOptions& options);
 
 }  // namespace spiralcool
