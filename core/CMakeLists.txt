@@ -12,6 +12,7 @@ add_library(spiralcool_core
   contours.cpp
   spiral.h
   spiral.cpp
+  winding_spiral.h
   winding_spiral.cpp
   fermat.h
   fermat.cpp
@@ -24,6 +25,10 @@ add_library(spiralcool_core
   union_find.h
   decomposition.h
   decomposition.cpp
+  materials.h
+  materials.cpp
+  design_rules.h
+  design_rules.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore)
