@@ -29,6 +29,10 @@ find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# Debian ships OpenVDB's find module, not a config file.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(TBB REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(export)

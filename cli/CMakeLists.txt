@@ -1,4 +1,4 @@
-add_library(spiralcool_cli
+add_library(spiralcool_cli STATIC
   commands.h
   commands.cpp
 )

@@ -1,4 +1,4 @@
-add_library(spiralcool_core
+add_library(spiralcool_core STATIC
   errors.h
   mesh.h
   mesh.cpp
@@ -29,8 +29,14 @@ add_library(spiralcool_core
   materials.cpp
   design_rules.h
   design_rules.cpp
+  offset_surface.h
+  offset_surface.cpp
+  parts.h
+  parts.cpp
+  mold_halves.h
+  mold_halves.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore)
+target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE OpenVDB::openvdb TBB::tbb)
 target_compile_definitions(spiralcool_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(spiralcool_core PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -1,4 +1,4 @@
-add_library(spiralcool_export
+add_library(spiralcool_export STATIC
   export_error.h
   output_dir.h
   output_dir.cpp
