@@ -1,6 +1,8 @@
 add_library(spiralcool_cli STATIC
   commands.h
   commands.cpp
+  job_file.h
+  job_file.cpp
 )
 target_include_directories(spiralcool_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_cli PUBLIC spiralcool_export CLI11::CLI11 tomlplusplus::tomlplusplus)

@@ -6,15 +6,21 @@
 #include <Eigen/Core>
 
 #include <toml++/toml.h>
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/job_file.h"
 #include "core/errors.h"
 #include "core/mesh_io.h"
+#include "core/part_pipeline.h"
+#include "core/parts.h"
 #include "core/shapes.h"
 #include "core/surface_pipeline.h"
 #include "export/output_dir.h"
+#include "export/ply.h"
 #include "export/report.h"
 #include "export/tables.h"
 
@@ -155,6 +161,164 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
                   << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
                   << " failed: " << format_number(c.value) << " " << (c.compare == ">=" ? "<" : ">")
                   << " " << format_number(c.limit) << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+namespace {
+
+/// A part: an embedded one by name, else a closed (or open-shell) mesh file.
+struct LoadedPart {
+  Mesh mesh;
+  std::string source;
+  fs::path input;  // empty for an embedded part
+};
+
+LoadedPart load_part(const std::string& name) {
+  LoadedPart p;
+  p.source = name;
+  std::error_code ec;
+  const auto names = embedded_part_names();
+  if (!fs::exists(name, ec) && std::find(names.begin(), names.end(), name) != names.end()) {
+    p.mesh = make_embedded_part(name);
+    return p;
+  }
+  std::string ext = fs::path(name).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".step" || ext == ".stp")
+    throw InputError(name + ": STEP parts are not read yet (give a mesh: OBJ, STL, PLY, OFF)");
+  if (!fs::exists(name, ec))
+    throw InputError(name + ": no such file, and not an embedded part (helmet, phone-cover)");
+  MeshReadResult r = read_mesh(name);
+  for (const auto& w : r.repairs.warnings) std::cerr << "warning: " << name << ": " << w << "\n";
+  p.mesh = std::move(r.mesh);
+  p.input = name;
+  return p;
+}
+
+}  // namespace
+
+int run_run(const RunFlags& f, const CommonFlags& common) {
+  Progress progress(common.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  Job job;
+  if (!f.job.empty()) {
+    std::error_code ec;
+    if (!fs::exists(f.job, ec)) throw InputError(f.job + ": no such job file");
+    job = read_job(f.job);
+  } else {
+    const auto names = embedded_part_names();
+    const bool embedded =
+        f.part.empty() || std::find(names.begin(), names.end(), f.part) != names.end();
+    job = embedded_job(embedded && !f.part.empty() ? f.part : "helmet");
+    if (!embedded) {
+      job.part_builtin.clear();
+      job.depth_mm.reset();
+      job.pitch_mm.reset();
+    }
+  }
+  if (!f.part.empty()) {
+    job.part_file = f.part;
+    job.part_builtin.clear();
+  }
+  if (!f.out.empty()) job.out_dir = f.out;
+  echo_job(job);
+  const std::string part_name = !job.part_file.empty() ? job.part_file : job.part_builtin;
+
+  std::vector<fs::path> inputs;
+  std::error_code ec;
+  if (fs::exists(part_name, ec)) inputs.push_back(part_name);
+  if (!f.job.empty()) inputs.push_back(f.job);
+  StagedDirectory out(job.out_dir, inputs);
+
+  progress.say("reading " + part_name);
+  LoadedPart part = load_part(part_name);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  PartPipelineOptions o;
+  o.rules.mold = job.mold;
+  o.rules.plastic = job.plastic;
+  o.rules.wall_mm = job.thickness_mm;
+  o.rules.cycle_s = job.cycle_time_s;
+  o.rules.bore_mm = job.bore_mm;
+  o.rules.depth_reduction = job.depth_reduction;
+  o.rules.max_delta_t = job.max_delta_t;
+  o.rules.max_pitch_bores = job.max_pitch_bores;
+  o.rules.depth_mm = job.depth_mm;
+  o.rules.pitch_mm = job.pitch_mm;
+  o.halves.draw = Vec3(job.draw[0], job.draw[1], job.draw[2]);
+  o.halves.parting_height_mm = job.parting_height_mm;
+  o.halves.parting_clearance_mm = job.parting_clearance_mm ? *job.parting_clearance_mm : -1.0;
+  o.halves.block = job.block;
+  o.surface.pattern = job.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
+  o.surface.linking = job.linking == "drag"      ? Linking::kDrag
+                      : job.linking == "winding" ? Linking::kWinding
+                                                 : Linking::kBest;
+  o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
+  o.surface.spiral.min_radius_mm = job.min_radius_mm;
+  o.block_margin_mm = job.block_margin_mm;
+  o.tube_radius_mm = 0.5 * job.tube_od_mm;
+  auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };
+  for (size_t i = 0; i < job.ejector_pins.size(); ++i) {
+    const auto& p = job.ejector_pins[i];
+    KeepOut z;
+    z.name = "ejector pin " + std::to_string(i + 1);
+    z.at = vec(p.at);
+    z.direction = vec(p.direction);
+    z.diameter_mm = p.diameter_mm;
+    z.clearance_mm = p.clearance_mm;
+    o.keep_outs.push_back(z);
+  }
+  for (size_t i = 0; i < job.keep_outs.size(); ++i) {
+    const auto& k = job.keep_outs[i];
+    KeepOut z;
+    z.name = "keep-out " + std::to_string(i + 1);
+    z.kind = k.is_box ? KeepOut::Kind::kBox : KeepOut::Kind::kCylinder;
+    z.lo = Vec3(k.box[0], k.box[1], k.box[2]);
+    z.hi = Vec3(k.box[3], k.box[4], k.box[5]);
+    z.at = vec(k.at);
+    z.direction = vec(k.direction);
+    z.diameter_mm = k.diameter_mm;
+    z.clearance_mm = k.clearance_mm;
+    o.keep_outs.push_back(z);
+  }
+
+  progress.say("design rules, offset, mold halves, spirals");
+  PartDesign d;
+  try {
+    d = design_part(part.mesh, o);
+  } catch (const InputError& e) {
+    throw InputError(part_name + ": " + e.what());
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+
+  std::vector<PlySurface> ply;
+  std::string regions = "surface,face,region\n";
+  for (const auto& s : d.surfaces) {
+    ply.push_back({s.name, &s.mesh, &s.design.bdm.distance, &s.design.face_region});
+    const std::string rows = regions_csv(s.name, s.design.face_region);
+    regions += rows.substr(rows.find('\n') + 1);
+  }
+  write_file(out.file("working_surfaces.ply"), working_surfaces_ply(ply));
+  write_file(out.file("axes.csv"), axes_csv(d.channels));
+  write_file(out.file("regions.csv"), regions);
+  const auto t3 = std::chrono::steady_clock::now();
+  auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const std::map<std::string, double> extra = {{"read_part", ms(t0, t1)}, {"write", ms(t2, t3)}};
+  write_file(out.file("report.json"),
+             part_report(job.echo, part.source, part.mesh, d, extra).dump(2) + "\n");
+  out.commit();
+  progress.say("wrote " + job.out_dir);
+
+  if (!all_checks_pass(d)) {
+    for (const auto& s : d.surfaces)
+      for (const auto& c : s.design.checks)
+        if (!c.pass)
+          std::cerr << "spiralcool: check " << c.name << " on " << s.name
+                    << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
+                    << " failed: " << format_number(c.value) << " "
+                    << (c.compare == ">=" ? "<" : ">") << " " << format_number(c.limit) << "\n";
     return 1;
   }
   return 0;

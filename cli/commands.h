@@ -28,8 +28,15 @@ struct SpiralFlags {
   int refine = 3;
 };
 
+struct RunFlags {
+  std::string part;  ///< file or embedded name; empty: the job's, else helmet
+  std::string job;   ///< job file, or empty
+  std::string out;   ///< empty: the job's [output] dir
+};
+
 int run_bdm(const BdmFlags& flags, const CommonFlags& common);
 int run_spiral(const SpiralFlags& flags, const CommonFlags& common);
+int run_run(const RunFlags& flags, const CommonFlags& common);
 
 /// "spiralcool 0.1.0" and the versions of the libraries it was built with.
 std::string version_text();

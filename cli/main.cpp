@@ -80,6 +80,15 @@ int main(int argc, char** argv) {
       ->check(length_mm(true))
       ->capture_default_str();
 
+  cli::RunFlags run;
+  auto* run_cmd = app.add_subcommand(
+      "run", "the pipeline from a part: design rules, working surfaces, regions, channel axes");
+  run_cmd->add_option("part", run.part,
+                      "mesh file (OBJ, STL, PLY, OFF) or embedded part (helmet, phone-cover); "
+                      "default: the job's part, else helmet");
+  run_cmd->add_option("--job", run.job, "job file (TOML, docs/job-file.md)");
+  run_cmd->add_option("--out", run.out, "output directory (default: the job's [output] dir, out)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -97,6 +106,7 @@ int main(int argc, char** argv) {
     }
     if (*bdm_cmd) return cli::run_bdm(bdm, common);
     if (*sp_cmd) return cli::run_spiral(sp, common);
+    if (*run_cmd) return cli::run_run(run, common);
     std::cout << app.help();
     return 0;
   } catch (const InputError& e) {

@@ -35,6 +35,10 @@ add_library(spiralcool_core STATIC
   parts.cpp
   mold_halves.h
   mold_halves.cpp
+  part_pipeline.h
+  part_pipeline.cpp
+  keep_outs.h
+  keep_outs.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE OpenVDB::openvdb TBB::tbb)

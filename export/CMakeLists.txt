@@ -6,6 +6,8 @@ add_library(spiralcool_export STATIC
   tables.cpp
   report.h
   report.cpp
+  ply.h
+  ply.cpp
 )
 target_include_directories(spiralcool_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_export PUBLIC spiralcool_core nlohmann_json::nlohmann_json)

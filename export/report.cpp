@@ -127,4 +127,111 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
   return r;
 }
 
+bool all_checks_pass(const PartDesign& d) {
+  for (const auto& s : d.surfaces)
+    if (!all_checks_pass(s.design)) return false;
+  return true;
+}
+
+nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
+                           const Mesh& part, const PartDesign& d,
+                           const std::map<std::string, double>& extra_timing_ms) {
+  using nlohmann::json;
+  json r;
+  r["version"] = SPIRALCOOL_VERSION;
+  r["command"] = "run";
+  r["inputs"] = job;
+  const DesignRules& dr = d.rules;
+  const double margin = job["channel"]["margin"].is_number()
+                            ? job["channel"]["margin"].get<double>()
+                            : 0.5 * dr.pitch_mm;
+  r["design"] = {
+      {"bore_mm", job["channel"]["bore"]},
+      {"bore_from", "given"},
+      {"depth_mm", num(dr.depth_mm)},
+      {"depth_from", dr.depth_from},
+      {"depth_rule_mm",
+       num((1.0 - job["channel"]["depth_reduction"].get<double>()) * dr.diffusion_depth_mm)},
+      {"diffusion_depth_mm", num(dr.diffusion_depth_mm)},
+      {"pitch_mm", num(dr.pitch_mm)},
+      {"pitch_from", dr.pitch_from},
+      {"pitch_delta_t_bound_mm", num(dr.pitch_delta_t_mm)},
+      {"pitch_cap_mm", num(dr.pitch_cap_mm)},
+      {"delta_t_c", num(dr.delta_t)},
+      {"delta_t_from", "Eq. 1 with Eq. 2 at depth_mm and pitch_mm, equal ejection temperatures"},
+      {"l_a_mm", num(dr.l_a_mm)},
+      {"l_b_mm", num(dr.l_b_mm)},
+      {"margin_mm", num(margin)},
+      {"margin_from", job["channel"]["margin"].is_number() ? "given" : "default: pitch / 2"}};
+  r["part"] = {{"source", part_source},
+               {"vertices", part.n_vertices()},
+               {"faces", part.n_faces()},
+               {"closed", d.part_closed},
+               {"area_mm2", num(d.part_area_mm2)},
+               {"bounding_box_diagonal_mm", num(bounding_box_diagonal(part))}};
+  r["offset"] = {{"distance_mm", num(dr.depth_mm)},
+                 {"field", d.part_closed ? "signed" : "unsigned"},
+                 {"faces", d.offset_faces},
+                 {"active_voxels", d.offset_voxels}};
+  const auto& h = d.halves;
+  r["mold_halves"] = {{"parting_height_mm", num(h.parting_height_mm)},
+                      {"cavity_area_mm2", num(h.cavity.area_mm2)},
+                      {"core_area_mm2", num(h.core.area_mm2)},
+                      {"undercut_faces", h.undercut_faces},
+                      {"undercut_area_mm2", num(h.undercut_area_mm2)},
+                      {"trimmed_area_mm2", num(h.trimmed_area_mm2)},
+                      {"dropped_pieces", h.dropped_pieces},
+                      {"dropped_piece_area_mm2", num(h.dropped_piece_area_mm2)},
+                      {"narrow_pieces", d.narrow_pieces},
+                      {"narrow_piece_area_mm2", num(d.narrow_piece_area_mm2)},
+                      {"block", d.block},
+                      {"keep_out_faces", d.keep_out_faces},
+                      {"keep_out_area_mm2", num(d.keep_out_area_mm2)}};
+  json surfaces = json::array(), channels = json::array(), checks = json::array();
+  json coverage = json::object();
+  std::map<std::string, double> timing;
+  for (const auto& s : d.surfaces) {
+    SurfaceReportInputs in;
+    in.command = "run";
+    in.surface = s.name;
+    in.inputs = {{"pitch_mm", dr.pitch_mm}, {"margin_mm", margin}, {"refine", 3}};
+    json block = surface_report(in, s.mesh, MeshRepairs(), s.design);
+    block.erase("version");
+    block.erase("command");
+    block.erase("inputs");
+    block.erase("design");
+    block["name"] = s.name;
+    block["half"] = s.half;
+    for (auto& c : block["channels"]) {
+      c["half"] = s.half;
+      c["surface"] = s.name;
+      channels.push_back(c);
+    }
+    for (auto& c : block["checks"]) {
+      c["surface"] = s.name;
+      checks.push_back(c);
+    }
+    coverage[s.name] = block["coverage"]["surface"];
+    for (const auto& [stage, ms] : s.design.timing_ms) timing["surface_" + stage] += ms;
+    block.erase("timing_ms");
+    surfaces.push_back(block);
+  }
+  r["surfaces"] = surfaces;
+  r["channels"] = channels;
+  r["checks"] = checks;
+  r["coverage"] = coverage;
+  json t;
+  double total = 0;
+  for (const auto* m : {&d.timing_ms, &extra_timing_ms})
+    for (const auto& [stage, ms] : *m) {
+      t[stage] = ms;
+      total += ms;
+    }
+  // surface_*: the split of "surfaces" by stage, already in the total.
+  for (const auto& [stage, ms] : timing) t[stage] = ms;
+  t["total"] = total;
+  r["timing_ms"] = t;
+  return r;
+}
+
 }  // namespace spiralcool

@@ -3,10 +3,12 @@
 /// report.json for the surface commands: inputs as run, the surface and its repairs, topology,
 /// channels, checks, coverage and stage timings (contract.md, "report.json").
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/mesh_io.h"
+#include "core/part_pipeline.h"
 #include "core/surface_pipeline.h"
 
 namespace spiralcool {
@@ -19,6 +21,16 @@ struct SurfaceReportInputs {
 
 nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                               const MeshRepairs& repairs, const SurfaceDesign& design);
+
+/// report.json of `spiralcool run`: the job as run, the design rules with how each value was
+/// obtained, the part, the offset and the mould halves, then every working surface with its own
+/// surface block (as `spiral` writes it), and the channels and checks of all of them.
+nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
+                           const Mesh& part, const PartDesign& design,
+                           const std::map<std::string, double>& extra_timing_ms);
+
+/// True when every check of every surface passed.
+bool all_checks_pass(const PartDesign& design);
 
 /// True when every check passed.
 bool all_checks_pass(const SurfaceDesign& design);

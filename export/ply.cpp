@@ -1,0 +1,54 @@
+#include "export/ply.h"
+
+#include <cstdint>
+#include <cstring>
+
+namespace spiralcool {
+
+namespace {
+template <class T>
+void put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));  // little-endian hosts only (x86-64, AArch64)
+  out.append(bytes, sizeof(T));
+}
+}  // namespace
+
+std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces) {
+  size_t nv = 0, nf = 0;
+  for (const auto& s : surfaces) {
+    nv += s.mesh->n_vertices();
+    nf += s.mesh->n_faces();
+  }
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\ncomment SpiralCool working surfaces, mm\n";
+  for (size_t i = 0; i < surfaces.size(); ++i)
+    out += "comment surface " + std::to_string(i) + " " + surfaces[i].name + "\n";
+  out += "element vertex " + std::to_string(nv) +
+         "\nproperty double x\nproperty double y\nproperty double z\nproperty double bdm\n";
+  out += "element face " + std::to_string(nf) +
+         "\nproperty list uchar int vertex_indices\nproperty int surface\nproperty int region\n"
+         "end_header\n";
+  for (const auto& s : surfaces)
+    for (auto v : s.mesh->vertices()) {
+      const Vec3& p = s.mesh->point(v);
+      put(out, p.x());
+      put(out, p.y());
+      put(out, p.z());
+      put(out, (*s.bdm)[v.idx()]);
+    }
+  int base = 0;
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    const auto& s = surfaces[i];
+    for (auto f : s.mesh->faces()) {
+      put(out, static_cast<std::uint8_t>(3));
+      for (auto v : s.mesh->fv_range(f)) put(out, static_cast<std::int32_t>(base + v.idx()));
+      put(out, static_cast<std::int32_t>(i));
+      put(out, static_cast<std::int32_t>((*s.face_region)[f.idx()]));
+    }
+    base += static_cast<int>(s.mesh->n_vertices());
+  }
+  return out;
+}
+
+}  // namespace spiralcool
