@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
                       "default: the job's part, else helmet");
   run_cmd->add_option("--job", run.job, "job file (TOML, docs/job-file.md)");
   run_cmd->add_option("--out", run.out, "output directory (default: the job's [output] dir, out)");
+  run_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
   try {
     app.parse(argc, argv);

@@ -380,3 +380,88 @@ TEST(Cli, LinkingIsChosenAndReported) {
   EXPECT_NE(r.err.find("--linking sideways"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(bad));
 }
+
+namespace {
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+}  // namespace
+
+TEST(Cli, RunHelmetWritesTheContractFiles) {
+  const fs::path out = scratch() / "run_helmet";
+  const Outcome r = run("run --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["inputs"]["part"]["builtin"], "helmet");
+  EXPECT_EQ(report["design"]["depth_mm"], 12.7);
+  EXPECT_EQ(report["design"]["depth_from"], "given");
+  EXPECT_NEAR(report["design"]["delta_t_c"].get<double>(), 2.59, 0.005);
+  EXPECT_NEAR(report["design"]["diffusion_depth_mm"].get<double>(), 12.71, 0.01);
+  ASSERT_GE(report["channels"].size(), 2u);
+  std::set<std::string> halves;
+  for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
+  EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
+  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  EXPECT_TRUE(report["timing_ms"].contains("offset"));
+  const std::string axes = slurp(out / "axes.csv");
+  EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
+  EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);
+  EXPECT_EQ(slurp(out / "regions.csv").rfind("surface,face,region\ncavity,0,", 0), 0u);
+  const std::string ply = slurp(out / "working_surfaces.ply");
+  EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(ply.find("property double bdm\n"), std::string::npos);
+  EXPECT_NE(ply.find("property int region\n"), std::string::npos);
+  // Same input, same output.
+  const fs::path again = scratch() / "run_helmet_again";
+  ASSERT_EQ(run("run helmet --out " + again.string()).status, 0);
+  EXPECT_EQ(slurp(out / "axes.csv"), slurp(again / "axes.csv"));
+  EXPECT_EQ(ply, slurp(again / "working_surfaces.ply"));
+}
+
+TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
+  struct Case {
+    const char* name;
+    std::string job;
+    std::string expect;  // in the error line
+  };
+  const Case cases[] = {
+      {"unknown_key", "[channel]\nbores = 10\n", "[channel] bores: unknown key"},
+      {"unknown_section", "[chanel]\nbore = 10\n", "[chanel]: unknown section"},
+      {"wrong_type", "[channel]\npitch = \"wide\"\n",
+       "[channel] pitch: must be a number or \"auto\""},
+      {"negative", "[channel]\nbore = -8\n", "[channel] bore"},
+      {"zero_draw", "[part]\nbuiltin = \"helmet\"\ndraw_direction = [0, 0, 0]\n",
+       "draw_direction: must not be the zero vector"},
+      {"syntax", "[channel\nbore = 10\n", "line 1"},
+      {"no_eject_temp", "[part]\nbuiltin = \"helmet\"\n[material]\nplastic = \"PC\"\n",
+       "no sourced ejection temperature"},
+      {"unknown_plastic", "[material]\nplastic = \"unobtainium\"\n", "not in the library"},
+      {"pin_outside", "[part]\nbuiltin = \"helmet\"\n[[ejector_pin]]\nat = [0, 0, 900]\n",
+       "ejector pin 1 at"},
+  };
+  for (const Case& c : cases) {
+    const fs::path job = scratch() / (std::string(c.name) + ".toml");
+    write_text(job, c.job);
+    const fs::path out = scratch() / (std::string(c.name) + "_out");
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.name << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+  // A STEP part (not read yet), a missing part, and a part smaller than one pitch.
+  const fs::path step = scratch() / "part.step";
+  write_text(step, "ISO-10303-21;\nEND-ISO-10303-21;\n");
+  Outcome r = run("run " + step.string() + " --out " + (scratch() / "step_out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("STEP parts are not read yet"), std::string::npos) << r.err;
+  r = run("run nowhere.stl --out " + (scratch() / "missing_out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nowhere.stl"), std::string::npos) << r.err;
+  const fs::path tiny = scratch() / "tiny.obj";
+  write_text(tiny, "v 0 0 0\nv 5 0 0\nv 0 5 0\nv 0 0 5\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  r = run("run " + tiny.string() + " --out " + (scratch() / "tiny_out").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
+}

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Times `spiralcool run PART` (default helmet) end to end: wall time and peak memory of each of N runs
+# (default 3) by /usr/bin/time, then the stage timings of the last run's report.json.
+#   bash tests/bench/time_run.sh [PART] [N]     (build first: cmake --build build)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+part=${1:-helmet}
+n=${2:-3}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for i in $(seq "$n"); do
+  /usr/bin/time -f "run $i: %e s wall, %M KB peak RSS" "${SPIRALCOOL:-build/spiralcool}" run "$part" --out "$tmp/out" --quiet
+done
+python3 - "$tmp/out/report.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))["timing_ms"]
+for k in sorted(t, key=lambda k: (k == "total", k)):
+    print(f"  {k:28s} {t[k]:9.1f} ms")
+PY
