@@ -33,6 +33,11 @@ find_package(tomlplusplus REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
+# OpenCASCADE's config checks the exact version: ask without one, then check the minor.
+find_package(OpenCASCADE REQUIRED NO_MODULE)
+if(OpenCASCADE_MAJOR_VERSION LESS 7 OR (OpenCASCADE_MAJOR_VERSION EQUAL 7 AND OpenCASCADE_MINOR_VERSION LESS 6))
+  message(FATAL_ERROR "OpenCASCADE 7.6 or later is needed, found ${OpenCASCADE_VERSION}")
+endif()
 
 add_subdirectory(core)
 add_subdirectory(export)

@@ -22,6 +22,7 @@
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
+#include "export/step_part.h"
 #include "export/tables.h"
 
 namespace fs = std::filesystem;
@@ -175,7 +176,7 @@ struct LoadedPart {
   fs::path input;  // empty for an embedded part
 };
 
-LoadedPart load_part(const std::string& name) {
+LoadedPart load_part(const std::string& name, double deflection_mm) {
   LoadedPart p;
   p.source = name;
   std::error_code ec;
@@ -184,13 +185,11 @@ LoadedPart load_part(const std::string& name) {
     p.mesh = make_embedded_part(name);
     return p;
   }
-  std::string ext = fs::path(name).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".step" || ext == ".stp")
-    throw InputError(name + ": STEP parts are not read yet (give a mesh: OBJ, STL, PLY, OFF)");
   if (!fs::exists(name, ec))
     throw InputError(name + ": no such file, and not an embedded part (helmet, phone-cover)");
-  MeshReadResult r = read_mesh(name);
+  StepReadOptions so;
+  so.deflection_mm = deflection_mm;
+  MeshReadResult r = is_step_path(name) ? read_step_part(name, so) : read_mesh(name);
   for (const auto& w : r.repairs.warnings) std::cerr << "warning: " << name << ": " << w << "\n";
   p.mesh = std::move(r.mesh);
   p.input = name;
@@ -233,7 +232,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   StagedDirectory out(job.out_dir, inputs);
 
   progress.say("reading " + part_name);
-  LoadedPart part = load_part(part_name);
+  LoadedPart part = load_part(part_name, job.deflection_mm);
   const auto t1 = std::chrono::steady_clock::now();
 
   PartPipelineOptions o;

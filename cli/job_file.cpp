@@ -160,7 +160,7 @@ Job read_job(const std::string& path) {
   std::string builtin, file;
   const toml::table* part = in.section(root, "part");
   if (part) {
-    in.only(*part, "part", {"file", "builtin", "draw_direction", "thickness"});
+    in.only(*part, "part", {"file", "builtin", "draw_direction", "thickness", "deflection"});
     in.string(*part, "[part]", "file", file);
     in.string(*part, "[part]", "builtin", builtin, {"helmet", "phone-cover"});
     if (!file.empty() && !builtin.empty()) in.fail("[part]", "give file or builtin, not both");
@@ -178,6 +178,7 @@ Job read_job(const std::string& path) {
         !(std::hypot(j.draw[0], j.draw[1], j.draw[2]) > 0))
       in.fail("[part] draw_direction", "must not be the zero vector");
     in.number(*part, "[part]", "thickness", j.thickness_mm);
+    in.number(*part, "[part]", "deflection", j.deflection_mm);
   }
 
   if (const toml::table* m = in.section(root, "material")) {
@@ -416,7 +417,8 @@ void echo_job(Job& j) {
        {{"file", j.part_file},
         {"builtin", j.part_builtin},
         {"draw_direction", j.draw},
-        {"thickness", j.thickness_mm}}},
+        {"thickness", j.thickness_mm},
+        {"deflection", j.deflection_mm}}},
       {"material",
        {{"plastic", plastic},
         {"mold",

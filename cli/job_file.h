@@ -33,6 +33,7 @@ struct Job {
   std::string part_builtin;  ///< "helmet", "phone-cover", or empty
   std::array<double, 3> draw{0, 0, 1};
   double thickness_mm = 2.5;
+  double deflection_mm = 0.1;  ///< STEP tessellation: BRepMesh linear deflection
   // [material]
   MoldMaterial mold;
   PlasticMaterial plastic;

@@ -25,8 +25,17 @@ if(SPIRALCOOL_BENCHMARKS)
   target_link_libraries(surface_bench PRIVATE spiralcool_core benchmark::benchmark)
 endif()
 
+add_executable(export_tests export/step_part_test.cpp)
+target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main TKPrim TKSTEP TKXSBase
+  TKTopAlgo TKBRep TKernel)
+target_include_directories(export_tests PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main
+  TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
+target_include_directories(cli_tests PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")
 target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 add_dependencies(cli_tests spiralcool)

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/shapes.h"
+#include "tests/step_fixtures.h"
 
 namespace fs = std::filesystem;
 using namespace spiralcool;
@@ -450,12 +451,18 @@ TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
-  // A STEP part (not read yet), a missing part, and a part smaller than one pitch.
-  const fs::path step = scratch() / "part.step";
-  write_text(step, "ISO-10303-21;\nEND-ISO-10303-21;\n");
+  // A STEP file without solid, a broken one, a missing part, and a part smaller than one pitch.
+  const fs::path step = scratch() / "face.step";
+  ASSERT_TRUE(fixtures::write_face_step(step.string()));
   Outcome r = run("run " + step.string() + " --out " + (scratch() / "step_out").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("STEP parts are not read yet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("holds no solid"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch() / "step_out"));
+  const fs::path broken = scratch() / "broken.stp";
+  write_text(broken, "ISO-10303-21;\nEND-ISO-10303-21;\n");
+  r = run("run " + broken.string() + " --out " + (scratch() / "broken_out").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("broken.stp"), std::string::npos) << r.err;
   r = run("run nowhere.stl --out " + (scratch() / "missing_out").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("nowhere.stl"), std::string::npos) << r.err;
@@ -464,4 +471,21 @@ TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
   r = run("run " + tiny.string() + " --out " + (scratch() / "tiny_out").string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
+}
+
+TEST(Cli, RunReadsAStepPart) {
+  // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
+  // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
+  const fs::path step = scratch() / "box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path out = scratch() / "box_out";
+  const Outcome r = run("run " + step.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;  // nothing from OpenCASCADE on stdout
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["part"]["source"], step.string());
+  EXPECT_EQ(report["part"]["closed"], true);
+  EXPECT_EQ(report["design"]["pitch_from"], "derived: max_pitch (bores)");
+  EXPECT_NEAR(report["design"]["depth_mm"].get<double>(), 11.44, 0.01);
+  EXPECT_GE(report["channels"].size(), 1u);
 }

@@ -7,6 +7,7 @@
 #include "core/axis_quality.h"
 #include "core/errors.h"
 #include "core/parts.h"
+#include "tests/core/self_intersection.h"
 
 using namespace spiralcool;
 
@@ -59,8 +60,28 @@ TEST(PartPipeline, HelmetOffsetLiesAtTheChannelDepth) {
   }
   ::testing::Test::RecordProperty("worst_offset_error_mm", std::to_string(worst));
   EXPECT_LT(worst, 0.02 * lm);
-  // Near-regular triangles about a voxel across.
+  // Near-regular triangles about a voxel across, and no face crossing another.
   EXPECT_NEAR(average_edge_length(off.mesh), 2.5, 0.5);
+  EXPECT_EQ(fixtures::self_intersections(off.mesh), 0);
+}
+
+TEST(PartPipeline, PhoneCoverOffsetIsCleanAtItsCreases) {
+  // The ribs and bosses make concave corners, where the projection onto l_m moves vertices most.
+  const Mesh cover = make_phone_cover_part();
+  OffsetOptions o;
+  o.distance_mm = 11.0;
+  o.voxel_mm = 21.4 / 8;
+  const OffsetResult off = offset_surface(cover, o);
+  EXPECT_EQ(boundary_loop_count(off.mesh), 0);
+  EXPECT_EQ(fixtures::self_intersections(off.mesh), 0);
+  double worst = 0;
+  for (size_t i = 0; i < off.mesh.n_vertices(); i += 25)
+    worst = std::max(
+        worst, std::abs(brute_distance(
+                            cover, off.mesh.point(off.mesh.vertex_handle(static_cast<int>(i)))) -
+                        11.0));
+  ::testing::Test::RecordProperty("worst_offset_error_mm", std::to_string(worst));
+  EXPECT_LT(worst, 0.02 * 11.0);
 }
 
 TEST(PartPipeline, HelmetHasOneCoveredCavityAndOneCoveredCoreSurface) {
@@ -142,4 +163,15 @@ TEST(PartPipeline, BadPartsAndSettingsAreRefused) {
   o = helmet_options();
   o.halves.block = std::array<double, 6>{-10, -10, -10, 10, 10, 10};
   EXPECT_THROW(design_part(helmet(), o), InputError);  // the block does not hold the part
+}
+
+TEST(PartPipeline, SelfIntersectionCheckFindsACrossing) {
+  // Two triangles piercing each other, and two apart: the check must see the first pair only.
+  const Mesh crossing =
+      make_mesh({{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {2, 2, -5}, {3, 2, 5}, {2, 3, 5}},
+                {{0, 1, 2}, {3, 4, 5}});
+  EXPECT_EQ(fixtures::self_intersections(crossing), 1);
+  const Mesh apart = make_mesh({{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {2, 2, 1}, {3, 2, 5}, {2, 3, 5}},
+                               {{0, 1, 2}, {3, 4, 5}});
+  EXPECT_EQ(fixtures::self_intersections(apart), 0);
 }
