@@ -57,6 +57,32 @@ void project_to_offset(const Mesh& part, double distance, OffsetResult& r) {
   }
 }
 
+/// Edges much shorter than a voxel come from crossings next to a voxel corner and make slivers:
+/// collapse each into its midpoint, in edge order, where OpenMesh allows it without changing the
+/// topology.
+int collapse_short_edges(Mesh& m, double shortest) {
+  m.request_vertex_status();
+  m.request_edge_status();
+  m.request_face_status();
+  int collapsed = 0;
+  for (size_t e = 0; e < m.n_edges(); ++e) {
+    const auto eh = m.edge_handle(static_cast<int>(e));
+    if (m.status(eh).deleted()) continue;
+    const auto h = m.halfedge_handle(eh, 0);
+    if (!(m.calc_edge_length(eh) < shortest) || !m.is_collapse_ok(h)) continue;
+    const Vec3 mid = 0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h)));
+    const auto keep = m.to_vertex_handle(h);
+    m.collapse(h);
+    m.set_point(keep, mid);
+    ++collapsed;
+  }
+  m.garbage_collection();
+  m.release_face_status();
+  m.release_edge_status();
+  m.release_vertex_status();
+  return collapsed;
+}
+
 }  // namespace
 
 OffsetResult offset_surface(const Mesh& part, const OffsetOptions& o) {
@@ -133,6 +159,7 @@ OffsetResult offset_surface(const Mesh& part, const OffsetOptions& o) {
   } catch (const InputError& e) {
     throw DesignError(std::string("the offset surface is not a clean mesh: ") + e.what());
   }
+  r.collapsed_edges = collapse_short_edges(r.mesh, 0.25 * o.voxel_mm);
   project_to_offset(part, o.distance_mm, r);
   return r;
 }

@@ -22,6 +22,7 @@ struct OffsetResult {
   double voxel_mm = 0;
   size_t active_voxels = 0;  ///< of the narrow band
   int split_quads = 0;       ///< quads of the extraction, each split along its shorter diagonal
+  int collapsed_edges = 0;   ///< edges shorter than a quarter voxel, collapsed (slivers)
 };
 
 /// Offsets the part by distance_mm. \throw InputError for a non-positive distance or voxel, a

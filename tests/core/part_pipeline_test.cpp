@@ -41,6 +41,19 @@ double brute_distance(const Mesh& part, const Vec3& p) {
   return best;
 }
 
+/// Smallest interior angle (degrees) of every face: near-regular triangles keep it above 10°.
+double smallest_angle(const Mesh& m) {
+  double worst = 180;
+  for (auto f : m.faces()) {
+    const auto c = face_points(m, f);
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 a = (c[(i + 1) % 3] - c[i]).normalized(), b = (c[(i + 2) % 3] - c[i]).normalized();
+      worst = std::min(worst, std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI);
+    }
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(PartPipeline, HelmetOffsetLiesAtTheChannelDepth) {
@@ -62,6 +75,7 @@ TEST(PartPipeline, HelmetOffsetLiesAtTheChannelDepth) {
   EXPECT_LT(worst, 0.02 * lm);
   // Near-regular triangles about a voxel across, and no face crossing another.
   EXPECT_NEAR(average_edge_length(off.mesh), 2.5, 0.5);
+  EXPECT_GT(smallest_angle(off.mesh), 10.0);
   EXPECT_EQ(fixtures::self_intersections(off.mesh), 0);
 }
 
@@ -73,6 +87,7 @@ TEST(PartPipeline, PhoneCoverOffsetIsCleanAtItsCreases) {
   o.voxel_mm = 21.4 / 8;
   const OffsetResult off = offset_surface(cover, o);
   EXPECT_EQ(boundary_loop_count(off.mesh), 0);
+  EXPECT_GT(smallest_angle(off.mesh), 10.0);
   EXPECT_EQ(fixtures::self_intersections(off.mesh), 0);
   double worst = 0;
   for (size_t i = 0; i < off.mesh.n_vertices(); i += 25)
