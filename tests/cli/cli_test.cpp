@@ -52,9 +52,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-Outcome run(const std::string& args) {
+Outcome run(const std::string& args, const std::string& prefix = "") {
   const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(SPIRALCOOL_EXE) + " " + args + " 2>" + err.string();
+  const std::string cmd = prefix + std::string(SPIRALCOOL_EXE) + " " + args + " 2>" + err.string();
   Outcome r;
   FILE* p = popen(cmd.c_str(), "r");
   char buf[4096];
@@ -412,9 +412,10 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_NE(ply.find("property double bdm\n"), std::string::npos);
   EXPECT_NE(ply.find("property int region\n"), std::string::npos);
-  // Same input, same output.
+  // Same input, same output, on one core as on all of them (TBB sizes its pool to the CPUs it may
+  // use).
   const fs::path again = scratch() / "run_helmet_again";
-  ASSERT_EQ(run("run helmet --out " + again.string()).status, 0);
+  ASSERT_EQ(run("run helmet --out " + again.string(), "taskset -c 0 ").status, 0);
   EXPECT_EQ(slurp(out / "axes.csv"), slurp(again / "axes.csv"));
   EXPECT_EQ(ply, slurp(again / "working_surfaces.ply"));
 }
