@@ -40,6 +40,7 @@ if(OpenCASCADE_MAJOR_VERSION LESS 7 OR (OpenCASCADE_MAJOR_VERSION EQUAL 7 AND Op
 endif()
 
 add_subdirectory(core)
+add_subdirectory(bending)
 add_subdirectory(export)
 add_subdirectory(cli)
 add_subdirectory(examples)

@@ -25,6 +25,11 @@ if(SPIRALCOOL_BENCHMARKS)
   target_link_libraries(surface_bench PRIVATE spiralcool_core benchmark::benchmark)
 endif()
 
+add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp)
+target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
+target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(export_tests export/step_part_test.cpp)
 target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main TKPrim TKSTEP TKXSBase
   TKTopAlgo TKBRep TKernel)

@@ -1,0 +1,11 @@
+add_library(spiralcool_bending STATIC
+  tube_path.h
+  tube_path.cpp
+  arc_fit.h
+  arc_fit.cpp
+  machine_table.h
+  machine_table.cpp
+)
+target_include_directories(spiralcool_bending PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spiralcool_bending PUBLIC spiralcool_core)
+target_compile_options(spiralcool_bending PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -1,0 +1,317 @@
+#include "bending/arc_fit.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "core/errors.h"
+
+namespace spiralcool {
+
+namespace {
+
+double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+/// Douglas–Peucker: indices of the vertices kept so that every dropped point lies within tol of the
+/// chord that replaces it.
+std::vector<size_t> simplify(const std::vector<Vec3>& p, double tol) {
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<size_t, size_t>> stack = {{0, p.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    double worst = 0;
+    size_t at = a;
+    for (size_t i = a + 1; i < b; ++i) {
+      const double d = segment_distance(p[i], p[a], p[b]);
+      if (d > worst) {
+        worst = d;
+        at = i;
+      }
+    }
+    if (worst > tol) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<size_t> out;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (keep[i]) out.push_back(i);
+  return out;
+}
+
+/// Segments of a polyline in a uniform grid, for distances below a bound.
+class SegmentGrid {
+ public:
+  SegmentGrid(const std::vector<Vec3>& p, double cell) : p_(p), cell_(cell) {
+    for (size_t i = 0; i + 1 < p.size(); ++i) {
+      const Vec3 lo = p[i].cwiseMin(p[i + 1]), hi = p[i].cwiseMax(p[i + 1]);
+      const auto a = key(lo), b = key(hi);
+      for (int x = std::get<0>(a); x <= std::get<0>(b); ++x)
+        for (int y = std::get<1>(a); y <= std::get<1>(b); ++y)
+          for (int z = std::get<2>(a); z <= std::get<2>(b); ++z) cells_[{x, y, z}].push_back(i);
+    }
+  }
+  /// Distance to the polyline, exact when below one cell, else at least one cell.
+  double distance(const Vec3& q) const {
+    const auto k = key(q);
+    double best = std::numeric_limits<double>::infinity();
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find({std::get<0>(k) + dx, std::get<1>(k) + dy, std::get<2>(k) + dz});
+          if (it == cells_.end()) continue;
+          for (size_t i : it->second) best = std::min(best, segment_distance(q, p_[i], p_[i + 1]));
+        }
+    return std::min(best, cell_);
+  }
+
+ private:
+  std::tuple<int, int, int> key(const Vec3& q) const {
+    return {static_cast<int>(std::floor(q.x() / cell_)),
+            static_cast<int>(std::floor(q.y() / cell_)),
+            static_cast<int>(std::floor(q.z() / cell_))};
+  }
+  const std::vector<Vec3>& p_;
+  double cell_;
+  std::map<std::tuple<int, int, int>, std::vector<size_t>> cells_;
+};
+
+/// Fillets every interior vertex with the arc of the circle through it and its two neighbours —
+/// the curve's own radius there, when the vertices lie on a smooth curve — shrunk where two
+/// neighbouring arcs would leave less than min_straight of the straight between them.
+TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
+  TubePath p;
+  p.points = v;
+  p.clr.assign(v.size(), 0.0);
+  const size_t n = v.size();
+  std::vector<double> t(n, 0.0), half_tan(n, 0.0);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i], e2 = v[i + 1] - v[i - 1];
+    const double a = std::acos(std::clamp(e0.normalized().dot(e1.normalized()), -1.0, 1.0));
+    const double area2 = e0.cross(e1).norm();
+    const double circum = area2 > 0 ? e0.norm() * e1.norm() * e2.norm() / (2.0 * area2)
+                                    : std::numeric_limits<double>::infinity();
+    half_tan[i] = std::tan(0.5 * a);
+    t[i] = circum * half_tan[i];
+  }
+  // Room on each segment k (from vertex k to k+1) for the tangent lengths of its two ends.
+  std::vector<double> shrink(n, 1.0);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
+    const double need = t[k] + t[k + 1];
+    if (need > room) {
+      const double f = need > 0 ? room / need : 0.0;
+      shrink[k] = std::min(shrink[k], f);
+      shrink[k + 1] = std::min(shrink[k + 1], f);
+    }
+  }
+  for (size_t i = 1; i + 1 < n; ++i) {
+    // A bend left no room keeps a token radius, so that it shows as an issue, not a crash.
+    p.clr[i] = std::max(1e-3, half_tan[i] > 1e-12 ? t[i] * shrink[i] / half_tan[i] : 0.0);
+  }
+  return p;
+}
+
+/// Drops vertices where the axis runs straight on (no bend to make).
+std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v) {
+  std::vector<Vec3> out = {v.front()};
+  for (size_t i = 1; i + 1 < v.size(); ++i) {
+    const Vec3 u0 = (v[i] - out.back()).normalized(), u1 = (v[i + 1] - v[i]).normalized();
+    if (u0.cross(u1).norm() > 1e-9) out.push_back(v[i]);
+  }
+  out.push_back(v.back());
+  return out;
+}
+
+/// A polyline by arc length, for points and tangents anywhere along it.
+class ArcLength {
+ public:
+  explicit ArcLength(const std::vector<Vec3>& p) : p_(p), s_(p.size(), 0.0) {
+    for (size_t i = 1; i < p.size(); ++i) s_[i] = s_[i - 1] + (p[i] - p[i - 1]).norm();
+  }
+  double length() const { return s_.back(); }
+  Vec3 at(double s) const {
+    s = std::clamp(s, 0.0, length());
+    const size_t i =
+        std::min<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin(), p_.size() - 1);
+    const size_t a = i == 0 ? 0 : i - 1;
+    const double seg = s_[a + 1] - s_[a];
+    return seg > 0 ? Vec3(p_[a] + (p_[a + 1] - p_[a]) * ((s - s_[a]) / seg)) : p_[a];
+  }
+  /// Unit tangent at s, as the chord over ±h (which also smooths the axis' small kinks).
+  Vec3 tangent(double s, double h) const {
+    return (at(std::min(s + h, length())) - at(std::max(s - h, 0.0))).normalized();
+  }
+
+ private:
+  const std::vector<Vec3>& p_;
+  std::vector<double> s_;
+};
+
+/// G1 arc spline through tangent points every `spacing` mm along the axis: each bend vertex is
+/// where the tangent lines of two consecutive tangent points come closest, and its arc runs from
+/// one tangent point to the next — on a circle, exactly that circle.
+std::vector<Vec3> tangent_vertices(const ArcLength& axis, double spacing, double h) {
+  const int m = std::max(1, static_cast<int>(std::round(axis.length() / spacing)));
+  std::vector<Vec3> q(m + 1), t(m + 1);
+  for (int k = 0; k <= m; ++k) {
+    const double s = axis.length() * k / m;
+    q[k] = axis.at(s);
+    t[k] = axis.tangent(s, h);
+  }
+  std::vector<Vec3> v = {q.front()};
+  for (int k = 0; k < m; ++k) {
+    // Closest points of the lines q[k] + α t[k] and q[k+1] + β t[k+1].
+    const Vec3 w = q[k] - q[k + 1];
+    const double b = t[k].dot(t[k + 1]), d = t[k].dot(w), e = t[k + 1].dot(w);
+    const double den = 1.0 - b * b;
+    if (den < 1e-10) continue;  // parallel tangents: no bend between these points
+    const double alpha = (b * e - d) / den, beta = (e - b * d) / den;
+    const Vec3 x = 0.5 * (q[k] + alpha * t[k] + q[k + 1] + beta * t[k + 1]);
+    // A vertex behind either tangent point would fold the path: leave the interval straight.
+    if (alpha <= 0 || beta >= 0) continue;
+    v.push_back(x);
+  }
+  v.push_back(q.back());
+  return v;
+}
+
+}  // namespace
+
+std::vector<Vec3> sample_path(const TubePath& p, const LraTable& lra, double step) {
+  std::vector<Vec3> out;
+  const size_t n = p.bends();
+  Vec3 at = p.points.front();
+  out.push_back(at);
+  auto line_to = [&](const Vec3& to) {
+    const double len = (to - at).norm();
+    const int k = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int j = 1; j <= k; ++j) out.push_back(at + (to - at) * (static_cast<double>(j) / k));
+    at = to;
+  };
+  for (size_t i = 1; i <= n; ++i) {
+    const Vec3 u0 = (p.points[i] - p.points[i - 1]).normalized();
+    const Vec3 u1 = (p.points[i + 1] - p.points[i]).normalized();
+    const double a = lra.rows[i - 1].a * M_PI / 180.0, r = p.clr[i];
+    const double t = r * std::tan(0.5 * a);
+    line_to(p.points[i] - t * u0);
+    const Vec3 normal = u0.cross(u1).normalized();
+    const Vec3 centre = at + r * normal.cross(u0);
+    const Vec3 from = at - centre;
+    const int k = std::max(2, static_cast<int>(std::ceil(r * a / step)));
+    for (int j = 1; j <= k; ++j)
+      out.push_back(centre + Eigen::AngleAxisd(a * j / k, normal) * from);
+    at = out.back();
+  }
+  line_to(p.points.back());
+  return out;
+}
+
+FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
+  if (!(o.min_clr_mm > 0) || !(o.tolerance_mm > 0) || !(o.min_straight_mm >= 0))
+    throw InputError("bender: min_clr and tolerance must be > 0, min_straight ≥ 0");
+  if (axis.size() < 2) throw InputError("the axis needs at least two points");
+  for (size_t i = 0; i < axis.size(); ++i) {
+    if (!axis[i].allFinite())
+      throw InputError("point " + std::to_string(i) + ": not a finite coordinate");
+    if (i > 0 && (axis[i] - axis[i - 1]).norm() < 1e-6)
+      throw InputError("point " + std::to_string(i) + ": duplicates the point before it");
+    if (i > 1) {
+      const Vec3 u0 = (axis[i - 1] - axis[i - 2]).normalized(),
+                 u1 = (axis[i] - axis[i - 1]).normalized();
+      if (u0.dot(u1) < std::cos(179.0 * M_PI / 180.0))
+        throw InputError("point " + std::to_string(i - 1) +
+                         ": the axis reverses, sharper than any bend radius");
+    }
+  }
+  FreeformFit best;
+  for (size_t i = 1; i < axis.size(); ++i) best.axis_length_mm += (axis[i] - axis[i - 1]).norm();
+  const SegmentGrid axis_grid(axis, 4.0 * o.tolerance_mm);
+  // Two ways to place the bend vertices, each tightened until the centre line is within the
+  // tolerance: an arc spline through evenly spaced tangent points (smooth axes: it reproduces their
+  // curvature), and Douglas–Peucker vertices on the axis (axes with corners). The one within the
+  // tolerance with fewer bends is kept; failing that, the one nearer to it.
+  const ArcLength arc_length(axis);
+  auto measure = [&](std::vector<Vec3> v, double setting) {
+    FreeformFit fit;
+    fit.axis_length_mm = best.axis_length_mm;
+    fit.chord_tolerance_mm = setting;
+    fit.path = fillet(without_straight_vertices(v), o.min_straight_mm);
+    fit.lra = lra_from_path(fit.path);
+    // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
+    // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
+    const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * o.tolerance_mm);
+    const SegmentGrid line_grid(line, 4.0 * o.tolerance_mm);
+    for (const Vec3& q : line)
+      fit.max_deviation_mm = std::max(fit.max_deviation_mm, axis_grid.distance(q));
+    for (const Vec3& q : axis)
+      fit.max_deviation_mm = std::max(fit.max_deviation_mm, line_grid.distance(q));
+    fit.bends_per_m =
+        1000.0 * static_cast<double>(fit.path.bends()) / std::max(fit.lra.cut_length_mm, 1e-9);
+    return fit;
+  };
+  auto tight = [&](const FreeformFit& f) {
+    int n = 0;
+    for (size_t i = 1; i <= f.path.bends(); ++i) n += f.path.clr[i] < o.min_clr_mm;
+    return n;
+  };
+  // Within the tolerance first, then fewer bends below the smallest radius, then fewer bends, then
+  // the smaller deviation.
+  auto better = [&](const FreeformFit& a, const FreeformFit& b) {  // is a better than b?
+    const bool ia = a.max_deviation_mm <= o.tolerance_mm, ib = b.max_deviation_mm <= o.tolerance_mm;
+    if (ia != ib) return ia;
+    const int ta = tight(a), tb = tight(b);
+    if (ta != tb) return ta < tb;
+    if (a.path.bends() != b.path.bends()) return a.path.bends() < b.path.bends();
+    return a.max_deviation_mm < b.max_deviation_mm;
+  };
+  bool have = false;
+  auto consider = [&](FreeformFit&& fit) {
+    if (!have || better(fit, best)) best = std::move(fit);
+    have = true;
+  };
+  // Tangent points: the spacing whose sagitta on the smallest allowed radius is the tolerance, then
+  // shorter until within it.
+  for (double spacing = std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm) * 2.0, tries = 0;
+       tries < 10 && spacing > 0.5; spacing *= 0.8, ++tries) {
+    FreeformFit fit = measure(tangent_vertices(arc_length, spacing, 2.0), spacing);
+    const bool within = fit.max_deviation_mm <= o.tolerance_mm;
+    consider(std::move(fit));
+    if (within) break;
+  }
+  double chord = 0.5 * o.tolerance_mm;
+  for (int attempt = 0; attempt < 8; ++attempt, chord *= 0.7) {
+    std::vector<Vec3> v;
+    for (size_t i : simplify(axis, chord)) v.push_back(axis[i]);
+    FreeformFit fit = measure(v, chord);
+    const bool within = fit.max_deviation_mm <= o.tolerance_mm;
+    consider(std::move(fit));
+    if (within) break;
+  }
+  // What the bender cannot make, bend by bend.
+  for (size_t i = 1; i <= best.path.bends(); ++i)
+    if (best.path.clr[i] < o.min_clr_mm)
+      best.issues.push_back(
+          {"min_clr", static_cast<int>(i), best.path.points[i], best.path.clr[i], o.min_clr_mm});
+  if (o.min_straight_mm > 0)
+    for (size_t i = 1; i + 1 < best.lra.rows.size(); ++i)
+      if (best.lra.rows[i].l < o.min_straight_mm - 1e-9)
+        best.issues.push_back({"min_straight", static_cast<int>(i + 1), best.path.points[i],
+                               best.lra.rows[i].l, o.min_straight_mm});
+  if (best.max_deviation_mm > o.tolerance_mm)
+    best.issues.push_back({"tolerance", 0, Vec3::Zero(), best.max_deviation_mm, o.tolerance_mm});
+  return best;
+}
+
+}  // namespace spiralcool

@@ -1,0 +1,91 @@
+#include "bending/arc_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+
+using namespace spiralcool;
+
+namespace {
+
+/// Helix of radius R and rise c per radian, sampled every `step` mm of arc.
+std::vector<Vec3> helix(double R, double c, double turns, double step) {
+  const double speed = std::hypot(R, c);
+  std::vector<Vec3> p;
+  for (double s = 0; s <= turns * 2 * M_PI * speed; s += step) {
+    const double t = s / speed;
+    p.emplace_back(R * std::cos(t), R * std::sin(t), c * t);
+  }
+  return p;
+}
+
+/// Archimedean spiral r = a + b·θ in z = 0, sampled about every `step` mm.
+std::vector<Vec3> archimedes(double a, double b, double turns, double step) {
+  std::vector<Vec3> p;
+  for (double t = 0; t <= turns * 2 * M_PI;) {
+    const double r = a + b * t;
+    p.emplace_back(r * std::cos(t), r * std::sin(t), 0.0);
+    t += step / std::hypot(r, b);
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(ArcFit, HelixGetsItsOwnRadiusWithinTolerance) {
+  // Curvature radius of a helix: (R² + c²) / R.
+  const double R = 60, c = 20 / (2 * M_PI);
+  const double rho = (R * R + c * c) / R;
+  FreeformOptions o;
+  o.min_clr_mm = 36;
+  o.tolerance_mm = 0.5;
+  const FreeformFit f = fit_freeform(helix(R, c, 3, 1.0), o);
+  EXPECT_TRUE(f.issues.empty());
+  EXPECT_LE(f.max_deviation_mm, 0.5);
+  ASSERT_GT(f.path.bends(), 10u);
+  // Interior bends (not the two at the ends, whose arcs take a whole end straight).
+  for (size_t i = 2; i + 1 < f.path.bends(); ++i) EXPECT_NEAR(f.path.clr[i], rho, 0.05 * rho) << i;
+  ::testing::Test::RecordProperty("bends_per_m", std::to_string(f.bends_per_m));
+}
+
+TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
+  const double a = 40, b = 20 / (2 * M_PI);
+  FreeformOptions o;
+  o.min_clr_mm = 30;
+  const FreeformFit f = fit_freeform(archimedes(a, b, 4, 1.0), o);
+  EXPECT_TRUE(f.issues.empty());
+  EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
+  // Curvature of r = a + bθ: (r² + 2b²) / (r² + b²)^(3/2); compare at each bend's point.
+  for (size_t i = 2; i + 1 < f.path.bends(); ++i) {
+    const Vec3& x = f.path.points[i];
+    const double r = x.head<2>().norm();
+    const double rho = std::pow(r * r + b * b, 1.5) / (r * r + 2 * b * b);
+    EXPECT_NEAR(f.path.clr[i], rho, 0.06 * rho) << i;
+    EXPECT_GE(f.path.clr[i], o.min_clr_mm);
+  }
+  // Planar: every bend plane the same, so every rotation is 0 (or ±180 for an S).
+  for (size_t i = 1; i + 1 < f.lra.rows.size(); ++i) EXPECT_NEAR(f.lra.rows[i].r, 0.0, 1e-6) << i;
+}
+
+TEST(ArcFit, TurnsTighterThanTheSmallestRadiusAreReportedWhereTheyAre) {
+  // A spiral whose inner turns have radii below 50 mm, with min_clr 50: every such bend is listed.
+  const FreeformOptions o{50.0, 0.0, 0.5};
+  const FreeformFit f = fit_freeform(archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
+  ASSERT_FALSE(f.issues.empty());
+  for (const auto& issue : f.issues) {
+    if (issue.name != "min_clr") continue;
+    EXPECT_LT(issue.value, 50.0);
+    EXPECT_EQ(issue.at, f.path.points[issue.bend]);
+    EXPECT_LT(issue.at.head<2>().norm(), 60.0);  // inner turns only
+  }
+}
+
+TEST(ArcFit, BadAxesAreRefused) {
+  const FreeformOptions o;
+  EXPECT_THROW(fit_freeform({{0, 0, 0}}, o), InputError);
+  EXPECT_THROW(fit_freeform({{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {20, 5, 0}}, o), InputError);
+  EXPECT_THROW(fit_freeform({{0, 0, 0}, {10, 0, 0}, {0, 0, 0}}, o), InputError);
+  EXPECT_THROW(fit_freeform({{0, 0, 0}, {std::nan(""), 0, 0}}, o), InputError);
+}
