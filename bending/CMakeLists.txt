@@ -5,6 +5,8 @@ add_library(spiralcool_bending STATIC
   arc_fit.cpp
   machine_table.h
   machine_table.cpp
+  tube_design.h
+  tube_design.cpp
 )
 target_include_directories(spiralcool_bending PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_bending PUBLIC spiralcool_core)

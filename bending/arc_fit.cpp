@@ -151,7 +151,11 @@ class ArcLength {
   }
   /// Unit tangent at s, as the chord over ±h (which also smooths the axis' small kinks).
   Vec3 tangent(double s, double h) const {
-    return (at(std::min(s + h, length())) - at(std::max(s - h, 0.0))).normalized();
+    h = std::min(h, 0.25 * length());
+    // One-sided, second order, where the chord would run past an end.
+    if (s - h < 0) return (-3.0 * at(s) + 4.0 * at(s + h) - at(s + 2 * h)).normalized();
+    if (s + h > length()) return (3.0 * at(s) - 4.0 * at(s - h) + at(s - 2 * h)).normalized();
+    return (at(s + h) - at(s - h)).normalized();
   }
 
  private:
@@ -159,32 +163,117 @@ class ArcLength {
   std::vector<double> s_;
 };
 
-/// G1 arc spline through tangent points every `spacing` mm along the axis: each bend vertex is
-/// where the tangent lines of two consecutive tangent points come closest, and its arc runs from
-/// one tangent point to the next — on a circle, exactly that circle.
-std::vector<Vec3> tangent_vertices(const ArcLength& axis, double spacing, double h) {
-  const int m = std::max(1, static_cast<int>(std::round(axis.length() / spacing)));
-  std::vector<Vec3> q(m + 1), t(m + 1);
-  for (int k = 0; k <= m; ++k) {
-    const double s = axis.length() * k / m;
-    q[k] = axis.at(s);
-    t[k] = axis.tangent(s, h);
+/// The arc from tangent point q0 (tangent t0) to q1 (tangent t1): its bend vertex — where the two
+/// tangent lines come closest — and its tangent length. False when the tangents are parallel or the
+/// vertex would lie behind a tangent point (no arc: a straight).
+bool arc_between(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1, Vec3& x,
+                 double& tangent_length) {
+  const Vec3 w = q0 - q1;
+  const double b = t0.dot(t1), d = t0.dot(w), e = t1.dot(w);
+  const double den = 1.0 - b * b;
+  if (den < 1e-10) return false;
+  const double alpha = (b * e - d) / den, beta = (e - b * d) / den;
+  if (alpha <= 0 || beta >= 0) return false;
+  x = 0.5 * (q0 + alpha * t0 + q1 + beta * t1);
+  tangent_length = 0.5 * ((x - q0).norm() + (x - q1).norm());
+  return true;
+}
+
+/// Largest distance from the axis points strictly between indices [i0, i1] to the arc (or chord).
+double interval_deviation(const std::vector<Vec3>& axis, size_t i0, size_t i1, const Vec3& q0,
+                          const Vec3& q1, bool arc, const Vec3& x, double tl) {
+  std::vector<Vec3> line;
+  if (arc) {
+    const Vec3 u0 = (x - q0).normalized(), u1 = (q1 - x).normalized();
+    const Vec3 a = x - tl * u0, c = x + tl * u1;
+    const double ang = std::acos(std::clamp(u0.dot(u1), -1.0, 1.0));
+    const Vec3 n = u0.cross(u1).normalized();
+    const double r = tl / std::tan(0.5 * ang);
+    const Vec3 centre = a + r * n.cross(u0);
+    line.push_back(q0);
+    for (int j = 0; j <= 16; ++j)
+      line.push_back(centre + Eigen::AngleAxisd(ang * j / 16, n) * (a - centre));
+    line.push_back(c);
+    line.push_back(q1);
+  } else {
+    line = {q0, q1};
   }
-  std::vector<Vec3> v = {q.front()};
-  for (int k = 0; k < m; ++k) {
-    // Closest points of the lines q[k] + α t[k] and q[k+1] + β t[k+1].
-    const Vec3 w = q[k] - q[k + 1];
-    const double b = t[k].dot(t[k + 1]), d = t[k].dot(w), e = t[k + 1].dot(w);
-    const double den = 1.0 - b * b;
-    if (den < 1e-10) continue;  // parallel tangents: no bend between these points
-    const double alpha = (b * e - d) / den, beta = (e - b * d) / den;
-    const Vec3 x = 0.5 * (q[k] + alpha * t[k] + q[k + 1] + beta * t[k + 1]);
-    // A vertex behind either tangent point would fold the path: leave the interval straight.
-    if (alpha <= 0 || beta >= 0) continue;
-    v.push_back(x);
+  double worst = 0;
+  for (size_t i = i0; i <= i1 && i < axis.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k + 1 < line.size(); ++k)
+      best = std::min(best, segment_distance(axis[i], line[k], line[k + 1]));
+    worst = std::max(worst, best);
   }
-  v.push_back(q.back());
-  return v;
+  return worst;
+}
+
+/// G1 arc spline through tangent points placed greedily along the axis: from each tangent point the
+/// next is as far as possible (up to max_spacing) with the arc between them within `within` of the
+/// axis. Returns the bend vertices (ends first and last) and each vertex's tangent length.
+std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vector<Vec3>& axis,
+                                                                 const ArcLength& al,
+                                                                 double max_spacing, double within,
+                                                                 double h) {
+  std::vector<double> cum(axis.size(), 0.0);
+  for (size_t i = 1; i < axis.size(); ++i) cum[i] = cum[i - 1] + (axis[i] - axis[i - 1]).norm();
+  auto index_at = [&](double s) {
+    return static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), s) - cum.begin());
+  };
+  const double L = al.length(), min_spacing = std::min(2.0, 0.5 * L);
+  std::vector<Vec3> v = {axis.front()};
+  std::vector<double> t = {0.0};
+  double s = 0;
+  while (s < L - 1e-9) {
+    double step = std::min(max_spacing, L - s);
+    const Vec3 q0 = al.at(s), t0 = al.tangent(s, h);
+    for (;;) {
+      double s1 = s + step;
+      if (L - s1 < min_spacing) s1 = L;  // no sliver at the end
+      const Vec3 q1 = al.at(s1), t1 = al.tangent(s1, h);
+      Vec3 x;
+      double tl = 0;
+      const bool arc = arc_between(q0, t0, q1, t1, x, tl);
+      const double dev = interval_deviation(axis, index_at(s), index_at(s1), q0, q1, arc, x, tl);
+      if (dev <= within || step <= min_spacing) {
+        if (arc) {
+          v.push_back(x);
+          t.push_back(tl);
+        }
+        s = s1;
+        break;
+      }
+      step = std::max(min_spacing, 0.75 * step);
+    }
+  }
+  v.push_back(axis.back());
+  t.push_back(0.0);
+  return {v, t};
+}
+
+/// Fillets vertices with given tangent lengths, shrunk where two neighbouring arcs would leave less
+/// than min_straight of the straight between them.
+TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, double min_straight) {
+  TubePath p;
+  p.points = v;
+  p.clr.assign(v.size(), 0.0);
+  const size_t n = v.size();
+  std::vector<double> shrink(n, 1.0);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
+    const double need = t[k] + t[k + 1];
+    if (need > room) {
+      const double f = need > 0 ? room / need : 0.0;
+      shrink[k] = std::min(shrink[k], f);
+      shrink[k + 1] = std::min(shrink[k + 1], f);
+    }
+  }
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
+    const double half_tan = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+    p.clr[i] = std::max(1e-3, half_tan > 1e-12 ? t[i] * shrink[i] / half_tan : 0.0);
+  }
+  return p;
 }
 
 }  // namespace
@@ -243,11 +332,11 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   // curvature), and Douglas–Peucker vertices on the axis (axes with corners). The one within the
   // tolerance with fewer bends is kept; failing that, the one nearer to it.
   const ArcLength arc_length(axis);
-  auto measure = [&](std::vector<Vec3> v, double setting) {
+  auto measure_path = [&](TubePath path, double setting) {
     FreeformFit fit;
     fit.axis_length_mm = best.axis_length_mm;
     fit.chord_tolerance_mm = setting;
-    fit.path = fillet(without_straight_vertices(v), o.min_straight_mm);
+    fit.path = std::move(path);
     fit.lra = lra_from_path(fit.path);
     // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
     // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
@@ -255,11 +344,23 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
     const SegmentGrid line_grid(line, 4.0 * o.tolerance_mm);
     for (const Vec3& q : line)
       fit.max_deviation_mm = std::max(fit.max_deviation_mm, axis_grid.distance(q));
-    for (const Vec3& q : axis)
-      fit.max_deviation_mm = std::max(fit.max_deviation_mm, line_grid.distance(q));
+    for (size_t i = 0; i < axis.size(); ++i) {
+      const double d = line_grid.distance(axis[i]);
+      if (d > fit.max_deviation_mm) {
+        fit.max_deviation_mm = d;
+        fit.worst_axis_point = i;
+      }
+    }
     fit.bends_per_m =
         1000.0 * static_cast<double>(fit.path.bends()) / std::max(fit.lra.cut_length_mm, 1e-9);
     return fit;
+  };
+  auto measure = [&](std::vector<Vec3> v, double setting) {
+    return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm), setting);
+  };
+  auto measure_lengths = [&](const std::vector<Vec3>& v, const std::vector<double>& t,
+                             double setting) {
+    return measure_path(fillet_lengths(v, t, o.min_straight_mm), setting);
   };
   auto tight = [&](const FreeformFit& f) {
     int n = 0;
@@ -281,11 +382,12 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
     if (!have || better(fit, best)) best = std::move(fit);
     have = true;
   };
-  // Tangent points: the spacing whose sagitta on the smallest allowed radius is the tolerance, then
-  // shorter until within it.
-  for (double spacing = std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm) * 2.0, tries = 0;
-       tries < 10 && spacing > 0.5; spacing *= 0.8, ++tries) {
-    FreeformFit fit = measure(tangent_vertices(arc_length, spacing, 2.0), spacing);
+  // Tangent points: up to the spacing whose sagitta on the smallest allowed radius is twice the
+  // tolerance, each interval's arc within a share of the tolerance, tightened if the whole is not.
+  const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
+  for (double share = 0.8; share > 0.2; share *= 0.7) {
+    auto [v, t] = tangent_spline(axis, arc_length, max_spacing, share * o.tolerance_mm, 4.0);
+    FreeformFit fit = measure_lengths(v, t, share);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));
     if (within) break;

@@ -34,6 +34,7 @@ struct FreeformFit {
   LraTable lra;
   double max_deviation_mm = 0;  ///< exact, both ways between the centre line and the axis
   double axis_length_mm = 0;
+  size_t worst_axis_point = 0;  ///< the axis point farthest from the centre line (or 0)
   double bends_per_m = 0;
   double chord_tolerance_mm = 0;  ///< the setting used: tangent-point spacing or chord tolerance
   std::vector<FitIssue> issues;   ///< empty when the bender can make the tube as fitted

@@ -90,6 +90,10 @@ TubePath path_from_lra(const LraTable& table) {
     if (!bend) break;
     normal = Eigen::AngleAxisd(row.r / kDeg, heading) * normal;
     heading = Eigen::AngleAxisd(row.a / kDeg, normal) * heading;
+    // AngleAxis needs unit axes: keep the frame orthonormal, or rounding compounds over hundreds
+    // of bends.
+    heading.normalize();
+    normal = (normal - normal.dot(heading) * heading).normalized();
     t_prev = t;
   }
   p.clr.back() = 0.0;

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bending/tube_design.h"
 #include "cli/job_file.h"
 #include "core/errors.h"
 #include "core/mesh_io.h"
@@ -169,6 +170,23 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
 
 namespace {
 
+TubeOptions tube_options_of(const Job& job) {
+  TubeOptions o;
+  o.od_mm = job.tube_od_mm;
+  o.wall_mm = job.tube_wall_mm;
+  o.fit.min_clr_mm = job.min_clr();
+  o.fit.min_straight_mm = job.min_straight_mm;
+  o.fit.tolerance_mm = job.tolerance_mm;
+  o.machine.springback_fixed_deg = job.springback_fixed_deg;
+  o.machine.springback_per_deg = job.springback_per_deg;
+  o.machine.elongation_per_bend_mm = job.elongation_per_bend_mm;
+  o.machine.rotation_ccw = job.rotation == "ccw";
+  o.machine.from_start = job.bend_from == "start";
+  o.machine.grip_mm = job.grip_mm;
+  o.machine.tail_mm = job.tail_mm;
+  return o;
+}
+
 /// A part: an embedded one by name, else a closed (or open-shell) mesh file.
 struct LoadedPart {
   Mesh mesh;
@@ -255,7 +273,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
                       : job.linking == "winding" ? Linking::kWinding
                                                  : Linking::kBest;
   o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
-  o.surface.spiral.min_radius_mm = job.min_radius_mm;
+  // No turn may be tighter than the bender's smallest radius: the spiral stops before it.
+  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, job.min_clr());
   o.block_margin_mm = job.block_margin_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
   auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };
@@ -299,18 +318,45 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     const std::string rows = regions_csv(s.name, s.design.face_region);
     regions += rows.substr(rows.find('\n') + 1);
   }
+  // The bending stage: every channel's tube and its tables.
+  const TubeOptions tube_options = tube_options_of(job);
+  std::vector<TubeDesign> tubes;
+  for (const auto& c : d.channels) {
+    try {
+      tubes.push_back(design_tube(c.points, tube_options));
+    } catch (const InputError& e) {
+      throw DesignError("channel " + c.id + ": " + e.what());
+    }
+    const TubeDesign& t = tubes.back();
+    write_file(out.file("tube_" + c.id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
+    write_file(out.file("tube_" + c.id + "_lra.csv"), tube_lra_csv(t.fit.lra));
+    write_file(out.file("tube_" + c.id + "_machine.csv"), tube_machine_csv(t.machine));
+  }
+  const auto t_tubes = std::chrono::steady_clock::now();
   write_file(out.file("working_surfaces.ply"), working_surfaces_ply(ply));
   write_file(out.file("axes.csv"), axes_csv(d.channels));
   write_file(out.file("regions.csv"), regions);
   const auto t3 = std::chrono::steady_clock::now();
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  const std::map<std::string, double> extra = {{"read_part", ms(t0, t1)}, {"write", ms(t2, t3)}};
-  write_file(out.file("report.json"),
-             part_report(job.echo, part.source, part.mesh, d, extra).dump(2) + "\n");
+  const std::map<std::string, double> extra = {
+      {"read_part", ms(t0, t1)}, {"tubes", ms(t2, t_tubes)}, {"write", ms(t_tubes, t3)}};
+  write_file(
+      out.file("report.json"),
+      part_report(job.echo, part.source, part.mesh, d, tubes, tube_options, extra).dump(2) + "\n");
   out.commit();
   progress.say("wrote " + job.out_dir);
 
-  if (!all_checks_pass(d)) {
+  bool tubes_pass = true;
+  for (size_t i = 0; i < tubes.size(); ++i)
+    for (const auto& c : tubes[i].checks)
+      if (!c.pass) {
+        tubes_pass = false;
+        if (c.has_at) continue;  // the summary line of each limit is enough on stderr
+        std::cerr << "spiralcool: check " << c.name << " (channel " << d.channels[i].id
+                  << ") failed: " << format_number(c.value) << " "
+                  << (c.compare == ">=" ? "<" : ">") << " " << format_number(c.limit) << "\n";
+      }
+  if (!all_checks_pass(d) || !tubes_pass) {
     for (const auto& s : d.surfaces)
       for (const auto& c : s.design.checks)
         if (!c.pass)

@@ -334,15 +334,23 @@ Job read_job(const std::string& path) {
         *t, "bender",
         {"process", "min_clr", "dies", "min_straight", "grip", "tail", "max_angle", "tolerance",
          "springback_fixed", "springback_per_deg", "elongation_per_bend", "rotation", "bend_from"});
-    std::string s;
-    in.string(*t, "[bender]", "process", s, {"freeform", "rotary-draw"});
-    in.string(*t, "[bender]", "rotation", s, {"ccw", "cw"});
-    in.string(*t, "[bender]", "bend_from", s, {"start", "end"});
+    in.string(*t, "[bender]", "process", j.bender_process, {"freeform", "rotary-draw"});
+    in.string(*t, "[bender]", "rotation", j.rotation, {"ccw", "cw"});
+    in.string(*t, "[bender]", "bend_from", j.bend_from, {"start", "end"});
     double v = 0;
-    for (const char* k : {"min_clr", "min_straight", "grip", "tail", "max_angle", "tolerance"})
-      in.number(*t, "[bender]", k, v, false);
-    for (const char* k : {"springback_fixed", "springback_per_deg", "elongation_per_bend"})
-      in.number(*t, "[bender]", k, v, false);
+    if (in.number(*t, "[bender]", "min_clr", v)) j.min_clr_mm = v;
+    in.number(*t, "[bender]", "tolerance", j.tolerance_mm);
+    in.number(*t, "[bender]", "max_angle", j.max_angle_deg);
+    for (auto [key, out] : {std::pair<const char*, double*>{"min_straight", &j.min_straight_mm},
+                            {"grip", &j.grip_mm},
+                            {"tail", &j.tail_mm},
+                            {"springback_fixed", &j.springback_fixed_deg},
+                            {"springback_per_deg", &j.springback_per_deg},
+                            {"elongation_per_bend", &j.elongation_per_bend_mm}})
+      in.number(*t, "[bender]", key, *out, false);
+    for (double x : {j.min_straight_mm, j.grip_mm, j.tail_mm, j.elongation_per_bend_mm})
+      if (x < 0) in.fail("[bender]", "lengths must not be negative");
+    if (t->get("dies")) in.fail("[bender] dies", "rotary-draw dies are not supported yet");
   }
   if (const toml::node* k = root.get("keep_out")) {
     const toml::array* a = k->as_array();
@@ -453,6 +461,20 @@ void echo_job(Job& j) {
       {"ejector_pin", pins},
       {"keep_out", keep_outs},
       {"tube", {{"od", j.tube_od_mm}, {"wall", j.tube_wall_mm}, {"material", j.tube_material}}},
+      {"bender",
+       {{"process", j.bender_process},
+        {"min_clr", j.min_clr()},
+        {"min_clr_from", j.min_clr_mm ? "given" : "default: 3 x od"},
+        {"min_straight", j.min_straight_mm},
+        {"tolerance", j.tolerance_mm},
+        {"grip", j.grip_mm},
+        {"tail", j.tail_mm},
+        {"max_angle", j.max_angle_deg},
+        {"springback_fixed", j.springback_fixed_deg},
+        {"springback_per_deg", j.springback_per_deg},
+        {"elongation_per_bend", j.elongation_per_bend_mm},
+        {"rotation", j.rotation},
+        {"bend_from", j.bend_from}}},
       {"output", {{"dir", j.out_dir}, {"step", j.step}, {"drawings", j.drawings}}}};
 }
 

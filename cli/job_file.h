@@ -55,6 +55,13 @@ struct Job {
   // [tube]
   double tube_od_mm = 12, tube_wall_mm = 1;
   std::string tube_material = "Cu-DHP R220";
+  // [bender]
+  std::string bender_process = "freeform";
+  std::optional<double> min_clr_mm;  ///< none: 3 × OD
+  double min_straight_mm = 0, tolerance_mm = 0.5, grip_mm = 0, tail_mm = 0, max_angle_deg = 180;
+  double springback_fixed_deg = 0, springback_per_deg = 0, elongation_per_bend_mm = 0;
+  std::string rotation = "ccw", bend_from = "start";
+  double min_clr() const { return min_clr_mm ? *min_clr_mm : 3.0 * tube_od_mm; }
   // [output]
   std::string out_dir = "out";
   bool step = true, drawings = true;

@@ -463,13 +463,23 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     }
     const double radius = min_circle_radius(r.points, first, r.points.size());
     if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
-      // Too tight to bend: drop this turn and end where it would have started.
-      r.points.resize(first);
-      r.bdm.resize(first);
+      // Too tight to bend: keep the turn up to where its radius (over ±30°) first falls below the
+      // limit, and end there.
+      const size_t q = std::max<size_t>(1, (r.points.size() - first) / 12);
+      size_t keep = first + 1;
+      for (size_t j = first + q; j + q < r.points.size(); ++j) {
+        if (min_circle_radius(r.points, j - q, j + q + 1) < o.min_radius_mm) break;
+        keep = j + 1;
+      }
+      r.points.resize(keep);
+      r.bdm.resize(keep);
       r.end = SpiralEnd::kMinRadius;
-      r.points.push_back(s0);
-      r.bdm.push_back(levels[i].value);
-      r.end_value_mm = levels[i].value;
+      if (keep > first + 1) {
+        r.turn_start.push_back(static_cast<int>(first));
+        r.min_turn_radius_mm =
+            std::min(r.min_turn_radius_mm, min_circle_radius(r.points, first, keep));
+      }
+      r.end_value_mm = r.bdm.back();
       break;
     }
     r.turn_start.push_back(static_cast<int>(first));

@@ -415,16 +415,26 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
     r.end = SpiralEnd::kInnermostContour;
   }
 
-  // Turns tighter than the minimum radius are dropped, the spiral ending where they would start.
+  // A turn tighter than the minimum radius is kept up to where its radius (over ±30°) first falls
+  // below the limit, and the spiral ends there.
   r.min_turn_radius_mm = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < r.turn_start.size(); ++k) {
     const size_t from = r.turn_start[k];
     const size_t to = k + 1 < r.turn_start.size() ? r.turn_start[k + 1] + 1 : r.points.size();
     const double radius = min_circle_radius(r.points, from, to);
     if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
-      r.points.resize(from + 1);
-      r.bdm.resize(from + 1);
-      r.turn_start.resize(k);
+      const size_t q = std::max<size_t>(1, (to - from) / 12);
+      size_t keep = from + 1;
+      for (size_t j = from + q; j + q < to; ++j) {
+        if (min_circle_radius(r.points, j - q, j + q + 1) < o.min_radius_mm) break;
+        keep = j + 1;
+      }
+      r.points.resize(keep);
+      r.bdm.resize(keep);
+      r.turn_start.resize(keep > from + 1 ? k + 1 : k);
+      if (keep > from + 1)
+        r.min_turn_radius_mm =
+            std::min(r.min_turn_radius_mm, min_circle_radius(r.points, from, keep));
       r.end = SpiralEnd::kMinRadius;
       break;
     }

@@ -12,7 +12,7 @@ add_library(spiralcool_export STATIC
   step_part.cpp
 )
 target_include_directories(spiralcool_export PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_export PUBLIC spiralcool_core nlohmann_json::nlohmann_json
+target_link_libraries(spiralcool_export PUBLIC spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
   PRIVATE TKSTEP TKXSBase TKMesh TKTopAlgo TKBRep TKG3d TKMath TKernel)
 # OpenCASCADE's targets carry no include directory (shared/design/occt-notes.md).
 target_include_directories(spiralcool_export PRIVATE ${OpenCASCADE_INCLUDE_DIR})

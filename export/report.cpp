@@ -133,8 +133,33 @@ bool all_checks_pass(const PartDesign& d) {
   return true;
 }
 
+nlohmann::json tube_block(const TubeDesign& t, const TubeOptions& o) {
+  return {{"od_mm", o.od_mm},
+          {"wall_mm", o.wall_mm},
+          {"process", "freeform"},
+          {"cut_length_mm", num(t.fit.lra.cut_length_mm)},
+          {"machine_cut_length_mm", num(t.machine.cut_length_mm)},
+          {"bends", t.fit.path.bends()},
+          {"bends_per_m", num(t.fit.bends_per_m)},
+          {"min_clr_mm", num(t.fit.lra.min_clr_mm)},
+          {"min_straight_mm", num(t.fit.lra.min_straight_mm)},
+          {"max_deviation_mm", num(t.fit.max_deviation_mm)},
+          {"feasible", t.pass()}};
+}
+
+void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::string& channel) {
+  for (const TubeCheck& c : t.checks) {
+    nlohmann::json j = {{"name", c.name},       {"value", num(c.value)}, {"limit", num(c.limit)},
+                        {"compare", c.compare}, {"pass", c.pass},        {"channel", channel}};
+    if (c.has_at) j["at"] = {c.at.x(), c.at.y(), c.at.z()};
+    if (c.bend > 0) j["bend"] = c.bend;
+    checks.push_back(j);
+  }
+}
+
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
                            const Mesh& part, const PartDesign& d,
+                           const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,
                            const std::map<std::string, double>& extra_timing_ms) {
   using nlohmann::json;
   json r;
@@ -215,6 +240,10 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
     for (const auto& [stage, ms] : s.design.timing_ms) timing["surface_" + stage] += ms;
     block.erase("timing_ms");
     surfaces.push_back(block);
+  }
+  for (size_t i = 0; i < channels.size() && i < tubes.size(); ++i) {
+    channels[i]["tube"] = tube_block(tubes[i], tube_options);
+    append_tube_checks(checks, tubes[i], channels[i]["id"].get<std::string>());
   }
   r["surfaces"] = surfaces;
   r["channels"] = channels;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bending/tube_design.h"
 #include "core/mesh_io.h"
 #include "core/part_pipeline.h"
 #include "core/surface_pipeline.h"
@@ -27,7 +28,12 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
 /// surface block (as `spiral` writes it), and the channels and checks of all of them.
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
                            const Mesh& part, const PartDesign& design,
+                           const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,
                            const std::map<std::string, double>& extra_timing_ms);
+
+/// The `tube` block of a channel and its checks, as `run` and `bend` write them.
+nlohmann::json tube_block(const TubeDesign& tube, const TubeOptions& options);
+void append_tube_checks(nlohmann::json& checks, const TubeDesign& tube, const std::string& channel);
 
 /// True when every check of every surface passed.
 bool all_checks_pass(const PartDesign& design);

@@ -48,4 +48,43 @@ std::string regions_csv(const std::string& surface, const std::vector<int>& face
   return out;
 }
 
+std::string tube_xyz_csv(const TubePath& p) {
+  std::string out = "point,x,y,z,clr\n";
+  for (size_t i = 0; i < p.points.size(); ++i) {
+    const bool end = i == 0 || i + 1 == p.points.size();
+    out += std::to_string(i) + "," + format_number(p.points[i].x()) + "," +
+           format_number(p.points[i].y()) + "," + format_number(p.points[i].z()) + "," +
+           (end ? "" : format_number(p.clr[i])) + "\n";
+  }
+  return out;
+}
+
+std::string tube_lra_csv(const LraTable& lra) {
+  std::string out = "bend,l,r,a,clr\n";
+  for (size_t i = 0; i < lra.rows.size(); ++i) {
+    const auto& r = lra.rows[i];
+    out += std::to_string(r.bend) + "," + format_number(r.l);
+    if (i + 1 < lra.rows.size())
+      out += "," + format_number(r.r) + "," + format_number(r.a) + "," + format_number(r.clr);
+    else
+      out += ",,,";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string tube_machine_csv(const MachineTable& m) {
+  std::string out = "bend,y,b,c,clr\n";
+  for (size_t i = 0; i < m.rows.size(); ++i) {
+    const auto& r = m.rows[i];
+    out += std::to_string(r.bend) + "," + format_number(r.y);
+    if (i + 1 < m.rows.size())
+      out += "," + format_number(r.b) + "," + format_number(r.c) + "," + format_number(r.clr);
+    else
+      out += ",,,";
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace spiralcool

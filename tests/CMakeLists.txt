@@ -38,7 +38,7 @@ target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(cli_tests PRIVATE spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main
   TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
 target_include_directories(cli_tests PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")

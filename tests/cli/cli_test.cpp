@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "bending/tube_path.h"
 #include "core/shapes.h"
 #include "tests/step_fixtures.h"
 
@@ -391,8 +392,11 @@ void write_text(const fs::path& p, const std::string& text) {
 TEST(Cli, RunHelmetWritesTheContractFiles) {
   const fs::path out = scratch() / "run_helmet";
   const Outcome r = run("run --out " + out.string());
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_LE(r.status, 1) << r.err;  // written; 1 when a check failed
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  bool all_pass = true;
+  for (const auto& c : report["checks"]) all_pass = all_pass && c["pass"].get<bool>();
+  EXPECT_EQ(r.status, all_pass ? 0 : 1);
   EXPECT_EQ(report["inputs"]["part"]["builtin"], "helmet");
   EXPECT_EQ(report["design"]["depth_mm"], 12.7);
   EXPECT_EQ(report["design"]["depth_from"], "given");
@@ -402,8 +406,52 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  // The surfaces' own checks pass but for coverage, which the bender's smallest radius (3 × OD)
+  // costs at the crowns: turns tighter than it are cut off (docs/bending.md).
+  for (const auto& c : report["checks"])
+    if (c["name"] != "coverage" && c["name"].get<std::string>().rfind("tube_", 0) != 0)
+      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   EXPECT_TRUE(report["timing_ms"].contains("offset"));
+  // Every channel's tables, and each LRA table rebuilds its XYZ table up to a rigid motion.
+  for (const auto& c : report["channels"]) {
+    const std::string id = c["id"];
+    auto rows = [&](const std::string& file) {
+      std::vector<std::vector<std::string>> table_rows;
+      std::istringstream in(slurp(out / file));
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::string cell;
+        std::istringstream ls(line);
+        while (std::getline(ls, cell, ',')) cells.push_back(cell);
+        if (!line.empty() && line.back() == ',') cells.push_back("");
+        table_rows.push_back(cells);
+      }
+      return table_rows;
+    };
+    const auto xyz = rows("tube_" + id + "_xyz.csv");
+    const auto lra = rows("tube_" + id + "_lra.csv");
+    ASSERT_FALSE(rows("tube_" + id + "_machine.csv").empty()) << id;
+    ASSERT_EQ(lra.size() + 1, xyz.size()) << id;
+    LraTable table;
+    for (const auto& row : lra) {
+      LraRow r;
+      r.bend = std::stoi(row[0]);
+      r.l = std::stod(row[1]);
+      if (row.size() > 2 && !row[2].empty()) {
+        r.r = std::stod(row[2]);
+        r.a = std::stod(row[3]);
+        r.clr = std::stod(row[4]);
+      }
+      table.rows.push_back(r);
+    }
+    std::vector<Vec3> points;
+    for (const auto& row : xyz)
+      points.emplace_back(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
+    EXPECT_LT(rigid_residual(points, path_from_lra(table).points), 1e-6) << id;
+    EXPECT_TRUE(c["tube"].contains("cut_length_mm")) << id;
+  }
   const std::string axes = slurp(out / "axes.csv");
   EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
   EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);
@@ -415,9 +463,10 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   // Same input, same output, on one core as on all of them (TBB sizes its pool to the CPUs it may
   // use).
   const fs::path again = scratch() / "run_helmet_again";
-  ASSERT_EQ(run("run helmet --out " + again.string(), "taskset -c 0 ").status, 0);
+  ASSERT_EQ(run("run helmet --out " + again.string(), "taskset -c 0 ").status, r.status);
   EXPECT_EQ(slurp(out / "axes.csv"), slurp(again / "axes.csv"));
   EXPECT_EQ(ply, slurp(again / "working_surfaces.ply"));
+  EXPECT_EQ(slurp(out / "tube_cavity-1_lra.csv"), slurp(again / "tube_cavity-1_lra.csv"));
 }
 
 TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
