@@ -8,9 +8,13 @@
 #include <toml++/toml.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "bending/tube_design.h"
 #include "cli/job_file.h"
@@ -367,6 +371,95 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     return 1;
   }
   return 0;
+}
+
+namespace {
+
+/// axes.csv as written by `run` and `spiral`: channel,point,x,y,z, channels in order of first row.
+std::vector<std::pair<std::string, std::vector<Vec3>>> read_axes_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be opened");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("channel,point,x,y,z", 0) != 0)
+    throw InputError(path + ": line 1: expected the header channel,point,x,y,z");
+  std::vector<std::pair<std::string, std::vector<Vec3>>> axes;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty() || line == "\r") continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (cells.size() < 5)
+      throw InputError(path + ": line " + std::to_string(n) + ": expected 5 columns");
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      p[k] = std::strtod(cells[2 + k].c_str(), &end);
+      if (end == cells[2 + k].c_str() || !std::isfinite(p[k]))
+        throw InputError(path + ": line " + std::to_string(n) +
+                         ": not a finite number: " + cells[2 + k]);
+    }
+    if (axes.empty() || axes.back().first != cells[0]) {
+      for (const auto& a : axes)
+        if (a.first == cells[0])
+          throw InputError(path + ": line " + std::to_string(n) + ": channel " + cells[0] +
+                           " continues after another channel");
+      axes.push_back({cells[0], {}});
+    }
+    axes.back().second.push_back(p);
+  }
+  if (axes.empty()) throw InputError(path + ": no axis points");
+  return axes;
+}
+
+}  // namespace
+
+int run_bend(const BendFlags& f, const CommonFlags& common) {
+  Progress progress(common.quiet);
+  Job job = embedded_job("helmet");
+  if (!f.job.empty()) job = read_job(f.job);
+  if (f.od_mm > 0) job.tube_od_mm = f.od_mm;
+  if (f.wall_mm > 0) job.tube_wall_mm = f.wall_mm;
+  if (f.min_clr_mm > 0) job.min_clr_mm = f.min_clr_mm;
+  if (f.tolerance_mm > 0) job.tolerance_mm = f.tolerance_mm;
+  if (f.min_straight_mm >= 0) job.min_straight_mm = f.min_straight_mm;
+  if (!(2 * job.tube_wall_mm < job.tube_od_mm))
+    throw InputError("--wall: must be less than half the --od");
+  echo_job(job);
+  std::vector<fs::path> inputs = {f.axes};
+  if (!f.job.empty()) inputs.push_back(f.job);
+  StagedDirectory out(f.out, inputs);
+  const auto axes = read_axes_csv(f.axes);
+  const TubeOptions o = tube_options_of(job);
+  nlohmann::json channels = nlohmann::json::array(), checks = nlohmann::json::array();
+  bool pass = true;
+  for (const auto& [id, points] : axes) {
+    progress.say("bending " + id);
+    TubeDesign t;
+    try {
+      t = design_tube(points, o);
+    } catch (const InputError& e) {
+      throw InputError(f.axes + ": channel " + id + ": " + e.what());
+    }
+    write_file(out.file("tube_" + id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
+    write_file(out.file("tube_" + id + "_lra.csv"), tube_lra_csv(t.fit.lra));
+    write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
+    double length = 0;
+    for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+    channels.push_back({{"id", id}, {"axis_length_mm", length}, {"tube", tube_block(t, o)}});
+    append_tube_checks(checks, t, id);
+    pass = pass && t.pass();
+  }
+  nlohmann::json report = {
+      {"version", SPIRALCOOL_VERSION},
+      {"command", "bend"},
+      {"inputs", {{"axes", f.axes}, {"tube", job.echo["tube"]}, {"bender", job.echo["bender"]}}},
+      {"channels", channels},
+      {"checks", checks}};
+  write_file(out.file("report.json"), report.dump(2) + "\n");
+  out.commit();
+  progress.say("wrote " + f.out);
+  return pass ? 0 : 1;
 }
 
 }  // namespace spiralcool::cli

@@ -34,9 +34,17 @@ struct RunFlags {
   std::string out;   ///< empty: the job's [output] dir
 };
 
+struct BendFlags {
+  std::string axes;  ///< axes.csv
+  std::string out;
+  std::string job;  ///< optional: its [tube] and [bender]
+  double od_mm = -1, wall_mm = -1, min_clr_mm = -1, tolerance_mm = -1, min_straight_mm = -1;
+};
+
 int run_bdm(const BdmFlags& flags, const CommonFlags& common);
 int run_spiral(const SpiralFlags& flags, const CommonFlags& common);
 int run_run(const RunFlags& flags, const CommonFlags& common);
+int run_bend(const BendFlags& flags, const CommonFlags& common);
 
 /// "spiralcool 0.1.0" and the versions of the libraries it was built with.
 std::string version_text();

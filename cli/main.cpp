@@ -90,6 +90,25 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output directory (default: the job's [output] dir, out)");
   run_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
+  cli::BendFlags bend;
+  auto* bend_cmd =
+      app.add_subcommand("bend", "the bending post-processor alone, on axis polylines");
+  bend_cmd->add_option("axes", bend.axes, "axes.csv (channel,point,x,y,z)")->required();
+  bend_cmd->add_option("--out", bend.out, "output directory (tube tables, report.json)")
+      ->required();
+  bend_cmd->add_option("--job", bend.job, "job file: its [tube] and [bender] sections");
+  bend_cmd->add_option("--od", bend.od_mm, "tube outer diameter, mm")->check(length_mm(false));
+  bend_cmd->add_option("--wall", bend.wall_mm, "tube wall, mm")->check(length_mm(false));
+  bend_cmd
+      ->add_option("--min-clr", bend.min_clr_mm, "smallest centre-line radius, mm (default 3 x OD)")
+      ->check(length_mm(false));
+  bend_cmd->add_option("--tolerance", bend.tolerance_mm, "centre line within this of the axis, mm")
+      ->check(length_mm(false));
+  bend_cmd
+      ->add_option("--min-straight", bend.min_straight_mm, "shortest straight between bends, mm")
+      ->check(length_mm(true));
+  bend_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -108,6 +127,7 @@ int main(int argc, char** argv) {
     if (*bdm_cmd) return cli::run_bdm(bdm, common);
     if (*sp_cmd) return cli::run_spiral(sp, common);
     if (*run_cmd) return cli::run_run(run, common);
+    if (*bend_cmd) return cli::run_bend(bend, common);
     std::cout << app.help();
     return 0;
   } catch (const InputError& e) {

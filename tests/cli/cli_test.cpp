@@ -539,3 +539,50 @@ TEST(Cli, RunReadsAStepPart) {
   EXPECT_NEAR(report["design"]["depth_mm"].get<double>(), 11.44, 0.01);
   EXPECT_GE(report["channels"].size(), 1u);
 }
+
+TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
+  // A helix of radius 60 (curvature radius 60.17) bends within tolerance at min_clr 36.
+  std::string csv = "channel,point,x,y,z\n";
+  const double R = 60, c = 20 / (2 * M_PI), speed = std::hypot(R, c);
+  int k = 0;
+  for (double s = 0; s <= 3 * 2 * M_PI * speed; s += 1.0, ++k) {
+    const double t = s / speed;
+    char row[160];
+    std::snprintf(row, sizeof row, "h,%d,%.12g,%.12g,%.12g\n", k, R * std::cos(t), R * std::sin(t),
+                  c * t);
+    csv += row;
+  }
+  const fs::path axes = scratch() / "helix_axes.csv";
+  write_text(axes, csv);
+  const fs::path out = scratch() / "bend_out";
+  const Outcome r = run("bend " + axes.string() + " --out " + out.string() + " --od 12");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_EQ(report["channels"].size(), 1u);
+  const auto& tube = report["channels"][0]["tube"];
+  EXPECT_GE(tube["min_clr_mm"].get<double>(), 36.0);
+  EXPECT_LE(tube["max_deviation_mm"].get<double>(), 0.5);
+  EXPECT_TRUE(fs::exists(out / "tube_h_lra.csv"));
+  // Bad axes: one line each, nothing written.
+  struct Case {
+    const char* name;
+    const char* csv;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"nan", "channel,point,x,y,z\n1,0,0,0,0\n1,1,10,0,nan\n", "line 3: not a finite number"},
+      {"duplicate", "channel,point,x,y,z\n1,0,0,0,0\n1,1,10,0,0\n1,2,10,0,0\n",
+       "duplicates the point"},
+      {"reversal", "channel,point,x,y,z\n1,0,0,0,0\n1,1,10,0,0\n1,2,0,0,0\n", "reverses"},
+      {"header", "x,y,z\n0,0,0\n", "expected the header"},
+  };
+  for (const Case& bad : cases) {
+    const fs::path in = scratch() / (std::string(bad.name) + "_axes.csv");
+    write_text(in, bad.csv);
+    const fs::path o = scratch() / (std::string(bad.name) + "_bend");
+    const Outcome b = run("bend " + in.string() + " --out " + o.string());
+    EXPECT_EQ(b.status, 2) << bad.name << ": " << b.err;
+    EXPECT_NE(b.err.find(bad.expect), std::string::npos) << bad.name << ": " << b.err;
+    EXPECT_FALSE(fs::exists(o)) << bad.name;
+  }
+}
