@@ -392,8 +392,11 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
     consider(std::move(fit));
     if (within) break;
   }
+  // Douglas–Peucker only when the arc spline did not do: within the tolerance and nowhere tighter
+  // than the smallest radius.
+  const bool spline_clean = best.max_deviation_mm <= o.tolerance_mm && tight(best) == 0;
   double chord = 0.5 * o.tolerance_mm;
-  for (int attempt = 0; attempt < 8; ++attempt, chord *= 0.7) {
+  for (int attempt = 0; attempt < 8 && !spline_clean; ++attempt, chord *= 0.7) {
     std::vector<Vec3> v;
     for (size_t i : simplify(axis, chord)) v.push_back(axis[i]);
     FreeformFit fit = measure(v, chord);

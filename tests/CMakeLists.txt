@@ -23,6 +23,8 @@ if(SPIRALCOOL_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(surface_bench bench/surface_bench.cpp)
   target_link_libraries(surface_bench PRIVATE spiralcool_core benchmark::benchmark)
+  add_executable(bending_bench bench/bending_bench.cpp)
+  target_link_libraries(bending_bench PRIVATE spiralcool_bending benchmark::benchmark)
 endif()
 
 add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp)
