@@ -50,6 +50,41 @@ std::vector<size_t> simplify(const std::vector<Vec3>& p, double tol) {
   return out;
 }
 
+/// The polyline averaged over ±window mm of arc length (ends fixed), each point moved at most
+/// max_shift from where it was.
+std::vector<Vec3> smoothed_within(const std::vector<Vec3>& p, double window, double max_shift) {
+  const size_t n = p.size();
+  std::vector<double> s(n, 0.0);
+  for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  std::vector<Vec3> out = p;
+  size_t lo = 0, hi = 0;
+  Vec3 sum = Vec3::Zero();
+  double weight = 0;
+  // Length-weighted mean of the points within the window (each point stands for its half segments).
+  std::vector<double> w(n, 0.0);
+  for (size_t i = 0; i < n; ++i)
+    w[i] = 0.5 * ((i > 0 ? s[i] - s[i - 1] : 0.0) + (i + 1 < n ? s[i + 1] - s[i] : 0.0));
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const double half = std::min({window, s[i], s.back() - s[i]});  // symmetric near the ends
+    while (hi < n && s[hi] <= s[i] + half) {
+      sum += w[hi] * p[hi];
+      weight += w[hi];
+      ++hi;
+    }
+    while (lo < hi && s[lo] < s[i] - half) {
+      sum -= w[lo] * p[lo];
+      weight -= w[lo];
+      ++lo;
+    }
+    if (!(weight > 0)) continue;
+    Vec3 q = sum / weight;
+    const Vec3 d = q - p[i];
+    if (d.norm() > max_shift) q = p[i] + d * (max_shift / d.norm());
+    out[i] = q;
+  }
+  return out;
+}
+
 /// Segments of a polyline in a uniform grid, for distances below a bound.
 class SegmentGrid {
  public:
@@ -331,7 +366,11 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   // tolerance: an arc spline through evenly spaced tangent points (smooth axes: it reproduces their
   // curvature), and Douglas–Peucker vertices on the axis (axes with corners). The one within the
   // tolerance with fewer bends is kept; failing that, the one nearer to it.
-  const ArcLength arc_length(axis);
+  // The axis of a spiral carries kinks a few mm long (mesh-edge crossings, turn starts) that no
+  // bender should follow: the fit works on the axis averaged over ±window, each point kept within a
+  // third of the tolerance of where it was, and its deviation is still measured from the axis.
+  const std::vector<Vec3> smooth = smoothed_within(axis, 6.0, o.tolerance_mm / 3.0);
+  const ArcLength arc_length(smooth);
   auto measure_path = [&](TubePath path, double setting) {
     FreeformFit fit;
     fit.axis_length_mm = best.axis_length_mm;
@@ -386,7 +425,7 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   // tolerance, each interval's arc within a share of the tolerance, tightened if the whole is not.
   const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
   for (double share = 0.8; share > 0.2; share *= 0.7) {
-    auto [v, t] = tangent_spline(axis, arc_length, max_spacing, share * o.tolerance_mm, 4.0);
+    auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, 4.0);
     FreeformFit fit = measure_lengths(v, t, share);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));
@@ -398,7 +437,7 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   double chord = 0.5 * o.tolerance_mm;
   for (int attempt = 0; attempt < 8 && !spline_clean; ++attempt, chord *= 0.7) {
     std::vector<Vec3> v;
-    for (size_t i : simplify(axis, chord)) v.push_back(axis[i]);
+    for (size_t i : simplify(smooth, chord)) v.push_back(smooth[i]);
     FreeformFit fit = measure(v, chord);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));
