@@ -13,6 +13,7 @@ add_executable(core_tests
   core/decomposition_test.cpp
   core/design_rules_test.cpp
   core/part_pipeline_test.cpp
+  core/keep_outs_test.cpp
   core/surface_pipeline_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)

@@ -9,11 +9,18 @@ n=${2:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for i in $(seq "$n"); do
-  /usr/bin/time -f "run $i: %e s wall, %M KB peak RSS" "${SPIRALCOOL:-build/spiralcool}" run "$part" --out "$tmp/out" --quiet
+  # Exit 1 (written, a check failed) is a result like any other here.
+  status=0
+  /usr/bin/time -f "run $i: %e s wall, %M KB peak RSS" "${SPIRALCOOL:-build/spiralcool}" run "$part" \
+    --out "$tmp/out" --quiet 2>"$tmp/err" || status=$?
+  grep -v "^spiralcool: check" "$tmp/err" >&2 || true
+  [ "$status" -le 1 ] || exit "$status"
 done
 python3 - "$tmp/out/report.json" <<'PY'
 import json, sys
 t = json.load(open(sys.argv[1]))["timing_ms"]
 for k in sorted(t, key=lambda k: (k == "total", k)):
     print(f"  {k:28s} {t[k]:9.1f} ms")
+axes = sum(t[k] for k in ("read_part", "design_rules", "offset", "mold_halves", "surfaces") if k in t)
+print(f"  {'up to the axes':28s} {axes:9.1f} ms")
 PY
