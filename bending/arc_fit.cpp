@@ -122,25 +122,13 @@ class SegmentGrid {
   std::map<std::tuple<int, int, int>, std::vector<size_t>> cells_;
 };
 
-/// Fillets every interior vertex with the arc of the circle through it and its two neighbours —
-/// the curve's own radius there, when the vertices lie on a smooth curve — shrunk where two
-/// neighbouring arcs would leave less than min_straight of the straight between them.
-TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
+/// Fillets vertices with given tangent lengths, shrunk where two neighbouring arcs would leave less
+/// than min_straight of the straight between them.
+TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, double min_straight) {
   TubePath p;
   p.points = v;
   p.clr.assign(v.size(), 0.0);
   const size_t n = v.size();
-  std::vector<double> t(n, 0.0), half_tan(n, 0.0);
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i], e2 = v[i + 1] - v[i - 1];
-    const double a = std::acos(std::clamp(e0.normalized().dot(e1.normalized()), -1.0, 1.0));
-    const double area2 = e0.cross(e1).norm();
-    const double circum = area2 > 0 ? e0.norm() * e1.norm() * e2.norm() / (2.0 * area2)
-                                    : std::numeric_limits<double>::infinity();
-    half_tan[i] = std::tan(0.5 * a);
-    t[i] = circum * half_tan[i];
-  }
-  // Room on each segment k (from vertex k to k+1) for the tangent lengths of its two ends.
   std::vector<double> shrink(n, 1.0);
   for (size_t k = 0; k + 1 < n; ++k) {
     const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
@@ -152,10 +140,27 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
     }
   }
   for (size_t i = 1; i + 1 < n; ++i) {
-    // A bend left no room keeps a token radius, so that it shows as an issue, not a crash.
-    p.clr[i] = std::max(1e-3, half_tan[i] > 1e-12 ? t[i] * shrink[i] / half_tan[i] : 0.0);
+    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
+    const double half_tan = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+    p.clr[i] = std::max(1e-3, half_tan > 1e-12 ? t[i] * shrink[i] / half_tan : 0.0);
   }
   return p;
+}
+
+/// Fillets every interior vertex with the arc of the circle through it and its two neighbours —
+/// the curve's own radius there, when the vertices lie on a smooth curve — shrunk where two
+/// neighbouring arcs would leave less than min_straight of the straight between them.
+TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
+  std::vector<double> t(v.size(), 0.0);
+  for (size_t i = 1; i + 1 < v.size(); ++i) {
+    const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i], e2 = v[i + 1] - v[i - 1];
+    const double a = std::acos(std::clamp(e0.normalized().dot(e1.normalized()), -1.0, 1.0));
+    const double area2 = e0.cross(e1).norm();
+    const double circum = area2 > 0 ? e0.norm() * e1.norm() * e2.norm() / (2.0 * area2)
+                                    : std::numeric_limits<double>::infinity();
+    t[i] = circum * std::tan(0.5 * a);
+  }
+  return fillet_lengths(v, std::move(t), min_straight);
 }
 
 /// Drops vertices where the axis runs straight on (no bend to make).
@@ -284,31 +289,6 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
   v.push_back(axis.back());
   t.push_back(0.0);
   return {v, t};
-}
-
-/// Fillets vertices with given tangent lengths, shrunk where two neighbouring arcs would leave less
-/// than min_straight of the straight between them.
-TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, double min_straight) {
-  TubePath p;
-  p.points = v;
-  p.clr.assign(v.size(), 0.0);
-  const size_t n = v.size();
-  std::vector<double> shrink(n, 1.0);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
-    const double need = t[k] + t[k + 1];
-    if (need > room) {
-      const double f = need > 0 ? room / need : 0.0;
-      shrink[k] = std::min(shrink[k], f);
-      shrink[k + 1] = std::min(shrink[k + 1], f);
-    }
-  }
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    const double half_tan = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
-    p.clr[i] = std::max(1e-3, half_tan > 1e-12 ? t[i] * shrink[i] / half_tan : 0.0);
-  }
-  return p;
 }
 
 }  // namespace
