@@ -18,6 +18,7 @@ add_library(spiralcool_core STATIC
   fermat.cpp
   axis_quality.h
   axis_quality.cpp
+  stage_timer.h
   surface_pipeline.h
   surface_pipeline.cpp
   submesh.h

@@ -1,28 +1,13 @@
 #include "core/part_pipeline.h"
 
-#include <chrono>
-
 #include "core/errors.h"
+#include "core/stage_timer.h"
 #include "core/submesh.h"
 #include "core/union_find.h"
 
 namespace spiralcool {
 
 namespace {
-
-class Timer {
- public:
-  explicit Timer(std::map<std::string, double>& out) : out_(out) {}
-  void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    out_[stage] += std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-  }
-
- private:
-  std::map<std::string, double>& out_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 /// The connected pieces of a mesh (across edges), largest first, each as a mesh of its own.
 std::vector<Mesh> pieces_of(const Mesh& m) {
@@ -46,7 +31,7 @@ std::vector<Mesh> pieces_of(const Mesh& m) {
 PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   if (part.n_faces() == 0) throw InputError("the part has no faces");
   PartDesign d;
-  Timer timer(d.timing_ms);
+  StageTimer timer(d.timing_ms);
   d.rules = design_rules(o.rules);
   const double W = d.rules.pitch_mm, lm = d.rules.depth_mm;
   const double size = bounding_box_diagonal(part);
@@ -100,6 +85,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
 
   SurfacePipelineOptions so = o.surface;
   so.spiral.pitch_mm = W;
+  std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
     if (!o.keep_outs.empty()) {
       KeepOutCut cut = cut_keep_outs(half->mesh, o.keep_outs, o.tube_radius_mm);
@@ -124,8 +110,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       }
       s.name = kept == 0 ? half->name : half->name + "-" + std::to_string(kept + 1);
       ++kept;
-      int n = 0;
-      for (const auto& c : d.channels) n += c.id.rfind(s.half + "-", 0) == 0;
+      int& n = channels_in_half[s.half];
       // Channel ids of the contract: the half, then a number running over the half's pieces; the
       // surface's own checks and outcomes are renamed with them.
       std::map<std::string, std::string> rename;

@@ -1,27 +1,10 @@
 #include "core/surface_pipeline.h"
 
-#include <chrono>
-
 #include "core/errors.h"
 #include "core/fermat.h"
+#include "core/stage_timer.h"
 
 namespace spiralcool {
-
-namespace {
-class StageTimer {
- public:
-  explicit StageTimer(std::map<std::string, double>& out) : out_(out) {}
-  void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    out_[stage] = std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-  }
-
- private:
-  std::map<std::string, double>& out_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-}  // namespace
 
 const char* to_string(SpiralEnd end) {
   switch (end) {
