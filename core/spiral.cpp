@@ -358,6 +358,13 @@ double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size
   return r_min;
 }
 
+size_t first_tighter_than(const std::vector<SurfacePoint>& pts, size_t from, size_t to, size_t q,
+                          double min_radius_mm) {
+  for (size_t j = from + q; j + q < to; ++j)
+    if (min_circle_radius(pts, j - q, j + q + 1) < min_radius_mm) return j;
+  return to;
+}
+
 SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o) {
   if (!(o.pitch_mm > 0))
     throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
@@ -466,11 +473,8 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       // Too tight to bend: keep the turn up to where its radius (over ±30°) first falls below the
       // limit, and end there.
       const size_t q = std::max<size_t>(1, (r.points.size() - first) / 12);
-      size_t keep = first + 1;
-      for (size_t j = first + q; j + q < r.points.size(); ++j) {
-        if (min_circle_radius(r.points, j - q, j + q + 1) < o.min_radius_mm) break;
-        keep = j + 1;
-      }
+      const size_t tight = first_tighter_than(r.points, first, r.points.size(), q, o.min_radius_mm);
+      const size_t keep = tight > first + q ? tight : first + 1;
       r.points.resize(keep);
       r.bdm.resize(keep);
       r.end = SpiralEnd::kMinRadius;
@@ -547,14 +551,9 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     }
     const size_t q = std::max<size_t>(1, n_last / 12);
     const size_t built = r.points.size();
-    size_t keep = built;
-    for (size_t j = first + q; j + q < r.points.size(); ++j) {
-      const double radius = min_circle_radius(r.points, j - q, j + q + 1);
-      if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
-        keep = j;
-        break;
-      }
-    }
+    const size_t keep = o.min_radius_mm > 0
+                            ? first_tighter_than(r.points, first, built, q, o.min_radius_mm)
+                            : built;
     r.points.resize(keep);
     r.bdm.resize(keep);
     if (keep > first + 1) {

@@ -87,6 +87,11 @@ std::vector<Vec3> positions(const std::vector<SurfacePoint>& points);
 /// the stretch (≈ 30° on a turn); +inf on a straight stretch.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to);
 
+/// Index of the first point j in pts[from + q, to − q) whose circle through j − q, j, j + q is
+/// tighter than min_radius_mm — where a turn stops being bendable — or `to` when there is none.
+size_t first_tighter_than(const std::vector<SurfacePoint>& pts, size_t from, size_t to, size_t q,
+                          double min_radius_mm);
+
 /// Barycentric coordinates of p with respect to face f's corners (mesh.fv_range order), for a point
 /// on or very near the face; clamped to the triangle.
 Vec3 barycentric_in_face(const Mesh& mesh, OpenMesh::FaceHandle f, const Vec3& p);

@@ -376,7 +376,6 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
   if (!(o.pitch_mm > 0))
     throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
   const double W = o.pitch_mm;
-  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
   WindingFieldOptions field_options = fo;
   if (field_options.plateau_mm < 0) field_options.plateau_mm = 0.25 * W;
   const WindingField field = winding_field(mesh, u, field_options);
@@ -424,11 +423,8 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
     const double radius = min_circle_radius(r.points, from, to);
     if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
       const size_t q = std::max<size_t>(1, (to - from) / 12);
-      size_t keep = from + 1;
-      for (size_t j = from + q; j + q < to; ++j) {
-        if (min_circle_radius(r.points, j - q, j + q + 1) < o.min_radius_mm) break;
-        keep = j + 1;
-      }
+      const size_t tight = first_tighter_than(r.points, from, to, q, o.min_radius_mm);
+      const size_t keep = tight > from + q ? tight : from + 1;
       r.points.resize(keep);
       r.bdm.resize(keep);
       r.turn_start.resize(keep > from + 1 ? k + 1 : k);
