@@ -219,6 +219,17 @@ bool arc_between(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1,
   return true;
 }
 
+/// Appends k points of the arc of radius r that leaves `start` along u0 and turns by `angle`
+/// towards u1 (the last point is the arc's end; `start` itself is not appended).
+void append_arc(std::vector<Vec3>& out, const Vec3& start, const Vec3& u0, const Vec3& u1, double r,
+                double angle, int k) {
+  const Vec3 normal = u0.cross(u1).normalized();
+  const Vec3 centre = start + r * normal.cross(u0);
+  const Vec3 from = start - centre;
+  for (int j = 1; j <= k; ++j)
+    out.push_back(centre + Eigen::AngleAxisd(angle * j / k, normal) * from);
+}
+
 /// Largest distance from the axis points strictly between indices [i0, i1] to the arc (or chord).
 double interval_deviation(const std::vector<Vec3>& axis, size_t i0, size_t i1, const Vec3& q0,
                           const Vec3& q1, bool arc, const Vec3& x, double tl) {
@@ -227,12 +238,8 @@ double interval_deviation(const std::vector<Vec3>& axis, size_t i0, size_t i1, c
     const Vec3 u0 = (x - q0).normalized(), u1 = (q1 - x).normalized();
     const Vec3 a = x - tl * u0, c = x + tl * u1;
     const double ang = std::acos(std::clamp(u0.dot(u1), -1.0, 1.0));
-    const Vec3 n = u0.cross(u1).normalized();
-    const double r = tl / std::tan(0.5 * ang);
-    const Vec3 centre = a + r * n.cross(u0);
-    line.push_back(q0);
-    for (int j = 0; j <= 16; ++j)
-      line.push_back(centre + Eigen::AngleAxisd(ang * j / 16, n) * (a - centre));
+    line = {q0, a};
+    append_arc(line, a, u0, u1, tl / std::tan(0.5 * ang), ang, 16);
     line.push_back(c);
     line.push_back(q1);
   } else {
@@ -310,12 +317,7 @@ std::vector<Vec3> sample_path(const TubePath& p, const LraTable& lra, double ste
     const double a = lra.rows[i - 1].a * M_PI / 180.0, r = p.clr[i];
     const double t = r * std::tan(0.5 * a);
     line_to(p.points[i] - t * u0);
-    const Vec3 normal = u0.cross(u1).normalized();
-    const Vec3 centre = at + r * normal.cross(u0);
-    const Vec3 from = at - centre;
-    const int k = std::max(2, static_cast<int>(std::ceil(r * a / step)));
-    for (int j = 1; j <= k; ++j)
-      out.push_back(centre + Eigen::AngleAxisd(a * j / k, normal) * from);
+    append_arc(out, at, u0, u1, r, a, std::max(2, static_cast<int>(std::ceil(r * a / step))));
     at = out.back();
   }
   line_to(p.points.back());

@@ -1,5 +1,7 @@
 #include "export/tables.h"
 
+#include <array>
+
 #include <cmath>
 #include <cstdio>
 
@@ -59,32 +61,34 @@ std::string tube_xyz_csv(const TubePath& p) {
   return out;
 }
 
-std::string tube_lra_csv(const LraTable& lra) {
-  std::string out = "bend,l,r,a,clr\n";
-  for (size_t i = 0; i < lra.rows.size(); ++i) {
-    const auto& r = lra.rows[i];
-    out += std::to_string(r.bend) + "," + format_number(r.l);
-    if (i + 1 < lra.rows.size())
-      out += "," + format_number(r.r) + "," + format_number(r.a) + "," + format_number(r.clr);
+namespace {
+/// Rows of a bend table: `bend,<straight>,<rotation>,<angle>,clr`, the last row only its straight.
+template <class Row, class Fields>
+std::string bend_table_csv(const char* header, const std::vector<Row>& rows, Fields fields) {
+  std::string out = header;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::array<double, 4> v = fields(rows[i]);  // straight, rotation, angle, clr
+    out += std::to_string(rows[i].bend) + "," + format_number(v[0]);
+    if (i + 1 < rows.size())
+      out += "," + format_number(v[1]) + "," + format_number(v[2]) + "," + format_number(v[3]);
     else
       out += ",,,";
     out += "\n";
   }
   return out;
 }
+}  // namespace
+
+std::string tube_lra_csv(const LraTable& lra) {
+  return bend_table_csv("bend,l,r,a,clr\n", lra.rows, [](const LraRow& r) {
+    return std::array<double, 4>{r.l, r.r, r.a, r.clr};
+  });
+}
 
 std::string tube_machine_csv(const MachineTable& m) {
-  std::string out = "bend,y,b,c,clr\n";
-  for (size_t i = 0; i < m.rows.size(); ++i) {
-    const auto& r = m.rows[i];
-    out += std::to_string(r.bend) + "," + format_number(r.y);
-    if (i + 1 < m.rows.size())
-      out += "," + format_number(r.b) + "," + format_number(r.c) + "," + format_number(r.clr);
-    else
-      out += ",,,";
-    out += "\n";
-  }
-  return out;
+  return bend_table_csv("bend,y,b,c,clr\n", m.rows, [](const MachineRow& r) {
+    return std::array<double, 4>{r.y, r.b, r.c, r.clr};
+  });
 }
 
 }  // namespace spiralcool
