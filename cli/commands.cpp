@@ -48,6 +48,28 @@ class Progress {
   bool on_;
 };
 
+/// One stderr line per failed check: what, where, and how it misses its limit.
+void say_failed(const std::string& name, const std::string& where, double value,
+                const std::string& compare, double limit) {
+  std::cerr << "spiralcool: check " << name << where << " failed: " << format_number(value) << " "
+            << (compare == ">=" ? "<" : ">") << " " << format_number(limit) << "\n";
+}
+
+std::string channel_suffix(const std::string& channel) {
+  return channel.empty() ? "" : " (channel " + channel + ")";
+}
+
+/// The tube checks that failed, once per limit (each place is in the report); true when none did.
+bool say_failed_tube_checks(const TubeDesign& t, const std::string& channel) {
+  bool pass = true;
+  for (const auto& c : t.checks)
+    if (!c.pass) {
+      pass = false;
+      if (!c.has_at) say_failed(c.name, channel_suffix(channel), c.value, c.compare, c.limit);
+    }
+  return pass;
+}
+
 /// The embedded working surfaces, by name.
 bool is_embedded_surface(const std::string& name) {
   return name == "dome";
@@ -162,11 +184,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
 
   if (!all_checks_pass(d)) {
     for (const auto& c : d.checks)
-      if (!c.pass)
-        std::cerr << "spiralcool: check " << c.name
-                  << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
-                  << " failed: " << format_number(c.value) << " " << (c.compare == ">=" ? "<" : ">")
-                  << " " << format_number(c.limit) << "\n";
+      if (!c.pass) say_failed(c.name, channel_suffix(c.channel), c.value, c.compare, c.limit);
     return 1;
   }
   return 0;
@@ -352,22 +370,13 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
 
   bool tubes_pass = true;
   for (size_t i = 0; i < tubes.size(); ++i)
-    for (const auto& c : tubes[i].checks)
-      if (!c.pass) {
-        tubes_pass = false;
-        if (c.has_at) continue;  // the summary line of each limit is enough on stderr
-        std::cerr << "spiralcool: check " << c.name << " (channel " << d.channels[i].id
-                  << ") failed: " << format_number(c.value) << " "
-                  << (c.compare == ">=" ? "<" : ">") << " " << format_number(c.limit) << "\n";
-      }
+    tubes_pass = say_failed_tube_checks(tubes[i], d.channels[i].id) && tubes_pass;
   if (!all_checks_pass(d) || !tubes_pass) {
     for (const auto& s : d.surfaces)
       for (const auto& c : s.design.checks)
         if (!c.pass)
-          std::cerr << "spiralcool: check " << c.name << " on " << s.name
-                    << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
-                    << " failed: " << format_number(c.value) << " "
-                    << (c.compare == ">=" ? "<" : ">") << " " << format_number(c.limit) << "\n";
+          say_failed(c.name, " on " + s.name + channel_suffix(c.channel), c.value, c.compare,
+                     c.limit);
     return 1;
   }
   return 0;
@@ -448,7 +457,7 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
     channels.push_back({{"id", id}, {"axis_length_mm", length}, {"tube", tube_block(t, o)}});
     append_tube_checks(checks, t, id);
-    pass = pass && t.pass();
+    pass = say_failed_tube_checks(t, id) && pass;
   }
   nlohmann::json report = {
       {"version", SPIRALCOOL_VERSION},
