@@ -331,6 +331,9 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   } catch (const InputError& e) {
     throw InputError(part_name + ": " + e.what());
   }
+  if (!d.part_closed && !common.quiet)
+    std::cerr << "warning: " << part_name
+              << ": the part is open (not a solid); it is offset as a shell, on both sides\n";
   const auto t2 = std::chrono::steady_clock::now();
 
   std::vector<PlySurface> ply;

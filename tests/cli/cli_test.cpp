@@ -586,3 +586,18 @@ TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
     EXPECT_FALSE(fs::exists(o)) << bad.name;
   }
 }
+
+TEST(Cli, AnOpenPartIsOffsetAsAShellWithAWarning) {
+  // An open dome (no solid): the documented repair is an unsigned offset round the sheet.
+  const fs::path shell = scratch() / "shell.obj";
+  write_obj(make_dome(80, 60, 40, {3.0, 0.2, 3}), shell);
+  const fs::path out = scratch() / "shell_out";
+  const Outcome r = run("run " + shell.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("warning: " + shell.string() + ": the part is open"), std::string::npos)
+      << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["part"]["closed"], false);
+  EXPECT_EQ(report["offset"]["field"], "unsigned");
+  EXPECT_GE(report["channels"].size(), 1u);
+}
