@@ -122,35 +122,48 @@ class SegmentGrid {
   std::map<std::tuple<int, int, int>, std::vector<size_t>> cells_;
 };
 
-/// Fillets vertices with given tangent lengths, shrunk where two neighbouring arcs would leave less
-/// than min_straight of the straight between them.
-TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, double min_straight) {
+/// Fillets vertices with given tangent lengths. Where two neighbouring arcs would leave less than
+/// min_straight of the straight between them, their tangent lengths are cut — first from what each
+/// has above the length of a min_clr arc, so that no radius falls below min_clr while there is
+/// another way, and only then proportionally.
+TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, double min_straight,
+                        double min_clr) {
   TubePath p;
   p.points = v;
   p.clr.assign(v.size(), 0.0);
   const size_t n = v.size();
-  std::vector<double> shrink(n, 1.0);
-  for (size_t k = 0; k + 1 < n; ++k) {
-    const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
-    const double need = t[k] + t[k + 1];
-    if (need > room) {
-      const double f = need > 0 ? room / need : 0.0;
-      shrink[k] = std::min(shrink[k], f);
-      shrink[k + 1] = std::min(shrink[k + 1], f);
-    }
-  }
+  std::vector<double> half_tan(n, 0.0), floor(n, 0.0);
   for (size_t i = 1; i + 1 < n; ++i) {
     const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    const double half_tan = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
-    p.clr[i] = std::max(1e-3, half_tan > 1e-12 ? t[i] * shrink[i] / half_tan : 0.0);
+    half_tan[i] = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+    floor[i] = std::min(t[i], min_clr * half_tan[i]);
   }
+  // One pass from the inlet: cutting t[k + 1] for segment k only helps segment k + 1.
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double room = std::max(0.0, (v[k + 1] - v[k]).norm() - min_straight);
+    const double excess = t[k] + t[k + 1] - room;
+    if (excess <= 0) continue;
+    const double s0 = std::max(0.0, t[k] - floor[k]), s1 = std::max(0.0, t[k + 1] - floor[k + 1]);
+    if (s0 + s1 >= excess) {
+      t[k] -= excess * s0 / (s0 + s1);
+      t[k + 1] -= excess * s1 / (s0 + s1);
+      continue;
+    }
+    t[k] = std::min(t[k], floor[k]);
+    t[k + 1] = std::min(t[k + 1], floor[k + 1]);
+    const double f = t[k] + t[k + 1] > 0 ? room / (t[k] + t[k + 1]) : 0.0;
+    t[k] *= f;
+    t[k + 1] *= f;
+  }
+  for (size_t i = 1; i + 1 < n; ++i)
+    p.clr[i] = std::max(1e-3, half_tan[i] > 1e-12 ? t[i] / half_tan[i] : 0.0);
   return p;
 }
 
 /// Fillets every interior vertex with the arc of the circle through it and its two neighbours —
-/// the curve's own radius there, when the vertices lie on a smooth curve — shrunk where two
-/// neighbouring arcs would leave less than min_straight of the straight between them.
-TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
+/// the curve's own radius there, when the vertices lie on a smooth curve — cut as
+/// fillet_lengths() cuts them.
+TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr) {
   std::vector<double> t(v.size(), 0.0);
   for (size_t i = 1; i + 1 < v.size(); ++i) {
     const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i], e2 = v[i + 1] - v[i - 1];
@@ -160,7 +173,7 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight) {
                                     : std::numeric_limits<double>::infinity();
     t[i] = circum * std::tan(0.5 * a);
   }
-  return fillet_lengths(v, std::move(t), min_straight);
+  return fillet_lengths(v, std::move(t), min_straight, min_clr);
 }
 
 /// Drops vertices where the axis runs straight on (no bend to make).
@@ -261,7 +274,7 @@ double interval_deviation(const std::vector<Vec3>& axis, size_t i0, size_t i1, c
 std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vector<Vec3>& axis,
                                                                  const ArcLength& al,
                                                                  double max_spacing, double within,
-                                                                 double h) {
+                                                                 double min_clr, double h) {
   std::vector<double> cum(axis.size(), 0.0);
   for (size_t i = 1; i < axis.size(); ++i) cum[i] = cum[i - 1] + (axis[i] - axis[i - 1]).norm();
   auto index_at = [&](double s) {
@@ -282,7 +295,16 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
       double tl = 0;
       const bool arc = arc_between(q0, t0, q1, t1, x, tl);
       const double dev = interval_deviation(axis, index_at(s), index_at(s1), q0, q1, arc, x, tl);
-      if (dev <= within || step <= min_spacing) {
+      // A longer interval turns more gently through the same tangents: too tight an arc is
+      // shortened, like one too far from the axis. The few per cent above the limit leave room
+      // for fillet_lengths(), which shrinks neighbouring arcs whose tangents overlap.
+      double radius = std::numeric_limits<double>::infinity();
+      if (arc) {
+        const double ang = std::acos(std::clamp((x - q0).normalized().dot((q1 - x).normalized()),
+                                                -1.0, 1.0));
+        if (ang > 1e-12) radius = tl / std::tan(0.5 * ang);
+      }
+      if ((dev <= within && radius >= 1.04 * min_clr) || step <= min_spacing) {
         if (arc) {
           v.push_back(x);
           t.push_back(tl);
@@ -377,11 +399,12 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
     return fit;
   };
   auto measure = [&](std::vector<Vec3> v, double setting) {
-    return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm), setting);
+    return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm, o.min_clr_mm),
+                        setting);
   };
   auto measure_lengths = [&](const std::vector<Vec3>& v, const std::vector<double>& t,
                              double setting) {
-    return measure_path(fillet_lengths(v, t, o.min_straight_mm), setting);
+    return measure_path(fillet_lengths(v, t, o.min_straight_mm, o.min_clr_mm), setting);
   };
   auto tight = [&](const FreeformFit& f) {
     int n = 0;
@@ -407,7 +430,8 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   // tolerance, each interval's arc within a share of the tolerance, tightened if the whole is not.
   const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
   for (double share = 0.8; share > 0.2; share *= 0.7) {
-    auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, 4.0);
+    auto [v, t] =
+        tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, o.min_clr_mm, 4.0);
     FreeformFit fit = measure_lengths(v, t, share);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));

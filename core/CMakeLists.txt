@@ -16,6 +16,8 @@ add_library(spiralcool_core STATIC
   winding_spiral.cpp
   fermat.h
   fermat.cpp
+  axis_fairing.h
+  axis_fairing.cpp
   axis_quality.h
   axis_quality.cpp
   stage_timer.h

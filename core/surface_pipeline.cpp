@@ -1,5 +1,7 @@
 #include "core/surface_pipeline.h"
 
+#include <memory>
+
 #include "core/errors.h"
 #include "core/fermat.h"
 #include "core/stage_timer.h"
@@ -76,9 +78,31 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       d.outcomes.push_back(out);
       continue;
     }
-    // Every candidate channel is measured alike: spacing, crossings and its region's coverage.
+    // Every candidate is made bendable first — no stretch tighter than the minimum radius — and
+    // then measured alike: spacing, crossings and its region's coverage.
+    std::unique_ptr<ClosestPointQuery> on_region;
     auto measure = [&](ChannelAxis a, const char* linking) {
       a.linking = linking;
+      if (o.spiral.min_radius_mm > 0) {
+        if (!on_region) on_region = std::make_unique<ClosestPointQuery>(region.mesh.mesh);
+        FairingOptions fo;
+        fo.min_radius_mm = o.spiral.min_radius_mm;
+        FairingResult f = fair_axis(region.mesh.mesh, region.bdm, *on_region, a.points, fo);
+        if (f.changed) {
+          a.faired = true;
+          a.points = std::move(f.points);
+          a.bdm = std::move(f.bdm);
+          a.fairing_shift_mm = f.max_shift_mm;
+          a.fairing_shift_at = f.max_shift_at;
+          a.fairing_cut_mm = f.cut_length_mm;
+          a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
+          if (f.cut) a.end = SpiralEnd::kMinRadius;
+          a.length_mm = 0;
+          for (size_t i = 1; i < a.points.size(); ++i)
+            a.length_mm += (a.points[i] - a.points[i - 1]).norm();
+        }
+      }
+      a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
       const auto spacing = neighbour_spacing(a.points, a.bdm, W);
       a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
       a.neighbour_share = neighbour_share(a.points, spacing);

@@ -98,7 +98,15 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"area_inside_last_turn_mm2", num(c.area_inside_mm2)},
                         {"spacing_within_tolerance", num(c.spacing_share)},
                         {"length_with_neighbouring_turn", num(c.neighbour_share)},
-                        {"min_self_distance_mm", num(c.min_self_distance_mm)}});
+                        {"min_self_distance_mm", num(c.min_self_distance_mm)},
+                        {"tightest_radius_mm", num(c.tightest_radius_mm)}});
+    if (c.faired)
+      channels.back()["fairing"] = {
+          {"max_shift_mm", num(c.fairing_shift_mm)},
+          {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},
+          {"dropped_at_outlet_mm", num(c.fairing_cut_mm)},
+          {"at", {num(c.fairing_shift_at.x()), num(c.fairing_shift_at.y()),
+                  num(c.fairing_shift_at.z())}}};
   }
   r["channels"] = channels;
   r["area_without_channel_mm2"] = num(uncovered);

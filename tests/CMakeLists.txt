@@ -15,6 +15,7 @@ add_executable(core_tests
   core/part_pipeline_test.cpp
   core/keep_outs_test.cpp
   core/surface_pipeline_test.cpp
+  core/axis_fairing_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -406,11 +406,15 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  // The surfaces' own checks pass but for coverage, which the bender's smallest radius (3 × OD)
-  // costs at the crowns: turns tighter than it are cut off (docs/bending.md).
+  // Every check passes but for coverage, which the bender's smallest radius (3 × OD) costs at
+  // the crowns: turns tighter than it are cut off (docs/bending.md). The tubes are within the
+  // freeform bender's limits: radius, straights, tolerance.
   for (const auto& c : report["checks"])
-    if (c["name"] != "coverage" && c["name"].get<std::string>().rfind("tube_", 0) != 0)
-      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+    if (c["name"] != "coverage") EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  for (const auto& c : report["channels"]) {
+    EXPECT_GE(c["tube"]["min_clr_mm"].get<double>(), 36.0) << c["id"];
+    EXPECT_LE(c["tube"]["max_deviation_mm"].get<double>(), 0.5) << c["id"];
+  }
   EXPECT_TRUE(report["timing_ms"].contains("offset"));
   // Every channel's tables, and each LRA table rebuilds its XYZ table up to a rigid motion.
   for (const auto& c : report["channels"]) {
