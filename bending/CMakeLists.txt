@@ -3,6 +3,8 @@ add_library(spiralcool_bending STATIC
   tube_path.cpp
   arc_fit.h
   arc_fit.cpp
+  rotary_fit.h
+  rotary_fit.cpp
   machine_table.h
   machine_table.cpp
   tube_design.h

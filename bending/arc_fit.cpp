@@ -300,8 +300,8 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
       // for fillet_lengths(), which shrinks neighbouring arcs whose tangents overlap.
       double radius = std::numeric_limits<double>::infinity();
       if (arc) {
-        const double ang = std::acos(std::clamp((x - q0).normalized().dot((q1 - x).normalized()),
-                                                -1.0, 1.0));
+        const double ang =
+            std::acos(std::clamp((x - q0).normalized().dot((q1 - x).normalized()), -1.0, 1.0));
         if (ang > 1e-12) radius = tl / std::tan(0.5 * ang);
       }
       if ((dev <= within && radius >= 1.04 * min_clr) || step <= min_spacing) {
@@ -321,6 +321,13 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
 }
 
 }  // namespace
+
+ArcSpline arc_spline(const std::vector<Vec3>& smooth, double max_spacing, double within,
+                     double min_clr) {
+  const ArcLength arc_length(smooth);
+  auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, within, min_clr, 4.0);
+  return {std::move(v), std::move(t)};
+}
 
 std::vector<Vec3> sample_path(const TubePath& p, const LraTable& lra, double step) {
   std::vector<Vec3> out;
@@ -346,9 +353,7 @@ std::vector<Vec3> sample_path(const TubePath& p, const LraTable& lra, double ste
   return out;
 }
 
-FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
-  if (!(o.min_clr_mm > 0) || !(o.tolerance_mm > 0) || !(o.min_straight_mm >= 0))
-    throw InputError("bender: min_clr and tolerance must be > 0, min_straight ≥ 0");
+void check_axis(const std::vector<Vec3>& axis) {
   if (axis.size() < 2) throw InputError("the axis needs at least two points");
   for (size_t i = 0; i < axis.size(); ++i) {
     if (!axis[i].allFinite())
@@ -363,40 +368,54 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
                          ": the axis reverses, sharper than any bend radius");
     }
   }
-  FreeformFit best;
-  for (size_t i = 1; i < axis.size(); ++i) best.axis_length_mm += (axis[i] - axis[i - 1]).norm();
-  const SegmentGrid axis_grid(axis, 4.0 * o.tolerance_mm);
+}
+
+std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_mm) {
+  // The axis of a spiral carries kinks a few mm long (mesh-edge crossings, turn starts) that no
+  // bender should follow: averaged over ±6 mm, each point kept within a third of the tolerance.
+  return smoothed_within(axis, 6.0, tolerance_mm / 3.0);
+}
+
+TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
+                    double setting) {
+  TubeFit fit;
+  for (size_t i = 1; i < axis.size(); ++i) fit.axis_length_mm += (axis[i] - axis[i - 1]).norm();
+  fit.chord_tolerance_mm = setting;
+  fit.path = std::move(path);
+  fit.lra = lra_from_path(fit.path);
+  // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
+  // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
+  const SegmentGrid axis_grid(axis, 4.0 * tolerance_mm);
+  const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * tolerance_mm);
+  const SegmentGrid line_grid(line, 4.0 * tolerance_mm);
+  for (const Vec3& q : line)
+    fit.max_deviation_mm = std::max(fit.max_deviation_mm, axis_grid.distance(q));
+  for (size_t i = 0; i < axis.size(); ++i) {
+    const double d = line_grid.distance(axis[i]);
+    if (d > fit.max_deviation_mm) {
+      fit.max_deviation_mm = d;
+      fit.worst_axis_point = i;
+    }
+  }
+  fit.bends_per_m =
+      1000.0 * static_cast<double>(fit.path.bends()) / std::max(fit.lra.cut_length_mm, 1e-9);
+  return fit;
+}
+
+TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
+  if (!(o.min_clr_mm > 0) || !(o.tolerance_mm > 0) || !(o.min_straight_mm >= 0))
+    throw InputError("bender: min_clr and tolerance must be > 0, min_straight ≥ 0");
+  check_axis(axis);
+  TubeFit best;
   // Two ways to place the bend vertices, each tightened until the centre line is within the
   // tolerance: an arc spline through evenly spaced tangent points (smooth axes: it reproduces their
   // curvature), and Douglas–Peucker vertices on the axis (axes with corners). The one within the
-  // tolerance with fewer bends is kept; failing that, the one nearer to it.
-  // The axis of a spiral carries kinks a few mm long (mesh-edge crossings, turn starts) that no
-  // bender should follow: the fit works on the axis averaged over ±window, each point kept within a
-  // third of the tolerance of where it was, and its deviation is still measured from the axis.
-  const std::vector<Vec3> smooth = smoothed_within(axis, 6.0, o.tolerance_mm / 3.0);
+  // tolerance with fewer bends is kept; failing that, the one nearer to it. Both work on the axis
+  // smoothed within a third of the tolerance; the deviation is still measured from the axis.
+  const std::vector<Vec3> smooth = smoothed_axis(axis, o.tolerance_mm);
   const ArcLength arc_length(smooth);
   auto measure_path = [&](TubePath path, double setting) {
-    FreeformFit fit;
-    fit.axis_length_mm = best.axis_length_mm;
-    fit.chord_tolerance_mm = setting;
-    fit.path = std::move(path);
-    fit.lra = lra_from_path(fit.path);
-    // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
-    // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
-    const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * o.tolerance_mm);
-    const SegmentGrid line_grid(line, 4.0 * o.tolerance_mm);
-    for (const Vec3& q : line)
-      fit.max_deviation_mm = std::max(fit.max_deviation_mm, axis_grid.distance(q));
-    for (size_t i = 0; i < axis.size(); ++i) {
-      const double d = line_grid.distance(axis[i]);
-      if (d > fit.max_deviation_mm) {
-        fit.max_deviation_mm = d;
-        fit.worst_axis_point = i;
-      }
-    }
-    fit.bends_per_m =
-        1000.0 * static_cast<double>(fit.path.bends()) / std::max(fit.lra.cut_length_mm, 1e-9);
-    return fit;
+    return measure_fit(axis, std::move(path), o.tolerance_mm, setting);
   };
   auto measure = [&](std::vector<Vec3> v, double setting) {
     return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm, o.min_clr_mm),
@@ -406,14 +425,14 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
                              double setting) {
     return measure_path(fillet_lengths(v, t, o.min_straight_mm, o.min_clr_mm), setting);
   };
-  auto tight = [&](const FreeformFit& f) {
+  auto tight = [&](const TubeFit& f) {
     int n = 0;
     for (size_t i = 1; i <= f.path.bends(); ++i) n += f.path.clr[i] < o.min_clr_mm;
     return n;
   };
   // Within the tolerance first, then fewer bends below the smallest radius, then fewer bends, then
   // the smaller deviation.
-  auto better = [&](const FreeformFit& a, const FreeformFit& b) {  // is a better than b?
+  auto better = [&](const TubeFit& a, const TubeFit& b) {  // is a better than b?
     const bool ia = a.max_deviation_mm <= o.tolerance_mm, ib = b.max_deviation_mm <= o.tolerance_mm;
     if (ia != ib) return ia;
     const int ta = tight(a), tb = tight(b);
@@ -422,7 +441,7 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
     return a.max_deviation_mm < b.max_deviation_mm;
   };
   bool have = false;
-  auto consider = [&](FreeformFit&& fit) {
+  auto consider = [&](TubeFit&& fit) {
     if (!have || better(fit, best)) best = std::move(fit);
     have = true;
   };
@@ -432,7 +451,7 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   for (double share = 0.8; share > 0.2; share *= 0.7) {
     auto [v, t] =
         tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, o.min_clr_mm, 4.0);
-    FreeformFit fit = measure_lengths(v, t, share);
+    TubeFit fit = measure_lengths(v, t, share);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));
     if (within) break;
@@ -444,7 +463,7 @@ FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o
   for (int attempt = 0; attempt < 8 && !spline_clean; ++attempt, chord *= 0.7) {
     std::vector<Vec3> v;
     for (size_t i : simplify(smooth, chord)) v.push_back(smooth[i]);
-    FreeformFit fit = measure(v, chord);
+    TubeFit fit = measure(v, chord);
     const bool within = fit.max_deviation_mm <= o.tolerance_mm;
     consider(std::move(fit));
     if (within) break;

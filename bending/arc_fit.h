@@ -29,7 +29,7 @@ struct FitIssue {
   double value = 0, limit = 0;
 };
 
-struct FreeformFit {
+struct TubeFit {
   TubePath path;
   LraTable lra;
   double max_deviation_mm = 0;  ///< exact, both ways between the centre line and the axis
@@ -40,10 +40,36 @@ struct FreeformFit {
   std::vector<FitIssue> issues;   ///< empty when the bender can make the tube as fitted
 };
 
+/// \throw InputError for fewer than two points, a non-finite coordinate, two consecutive points
+/// closer than 1e-6 mm, or a reversal (two consecutive segments at more than 179°), naming the
+/// point.
+void check_axis(const std::vector<Vec3>& axis);
+
+/// The axis averaged over ±6 mm of its length, no point moved more than a third of the tolerance:
+/// what the fits follow (the mesh leaves kinks an edge long that no bender should).
+std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_mm);
+
+/// A path measured against its axis: LRA table, exact two-way deviation, bends per metre;
+/// `setting` is recorded as chord_tolerance_mm. No issues are filled in.
+TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
+                    double setting);
+
+/// A G1 arc spline: bend vertices (ends first and last) and each vertex's tangent length.
+struct ArcSpline {
+  std::vector<Vec3> vertices;
+  std::vector<double> tangent_lengths;
+};
+
+/// The arc spline fit_freeform() lays on a smoothed axis: tangent points placed greedily, each as
+/// far as max_spacing allows with its arc within `within` of the axis and no tighter than
+/// min_clr (0: any radius).
+ArcSpline arc_spline(const std::vector<Vec3>& smooth, double max_spacing, double within,
+                     double min_clr);
+
 /// Fits the axis (inlet first). \throw InputError for fewer than two points, a non-finite
 /// coordinate, two consecutive points closer than 1e-6 mm, or a reversal (two consecutive segments
 /// at more than 179°), naming the point; or for non-positive options.
-FreeformFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& options);
+TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& options);
 
 /// Points every `step_mm` along the straights and arcs of a path (for drawing and measuring).
 std::vector<Vec3> sample_path(const TubePath& path, const LraTable& lra, double step_mm);

@@ -2,13 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+
+#include "core/errors.h"
 
 namespace spiralcool {
 
-TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {
+const char* to_string(BendProcess p) {
+  return p == BendProcess::kFreeform ? "freeform" : "rotary-draw";
+}
+
+namespace {
+
+std::string mm(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+/// The fit and its checks, without alternatives.
+TubeDesign designed(const std::vector<Vec3>& axis, const TubeOptions& o) {
   TubeDesign t;
-  t.fit = fit_freeform(axis, o.fit);
+  t.process = o.process;
+  const bool freeform = o.process == BendProcess::kFreeform;
+  t.fit = freeform ? fit_freeform(axis, o.fit) : fit_rotary(axis, o.rotary);
   t.machine = machine_table(t.fit.lra, o.machine);
   const auto& lra = t.fit.lra;
   auto add = [&](std::string name, double value, double limit, bool at_least) {
@@ -16,16 +34,26 @@ TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {
                         at_least ? value >= limit - 1e-9 : value <= limit + 1e-9});
   };
   // The tube as a whole: its tightest bend, its shortest straight between bends, its deviation.
-  add("tube_min_clr", t.fit.path.bends() ? lra.min_clr_mm : o.fit.min_clr_mm, o.fit.min_clr_mm,
-      true);
   double shortest = std::numeric_limits<double>::infinity();
   for (size_t i = 1; i + 1 < lra.rows.size(); ++i) shortest = std::min(shortest, lra.rows[i].l);
-  add("tube_min_straight", std::isfinite(shortest) ? shortest : o.fit.min_straight_mm,
-      o.fit.min_straight_mm, true);
-  add("tube_tolerance", t.fit.max_deviation_mm, o.fit.tolerance_mm, false);
+  if (freeform) {
+    add("tube_min_clr", t.fit.path.bends() ? lra.min_clr_mm : o.fit.min_clr_mm, o.fit.min_clr_mm,
+        true);
+    add("tube_min_straight", std::isfinite(shortest) ? shortest : o.fit.min_straight_mm,
+        o.fit.min_straight_mm, true);
+  } else {
+    // Every arc is on a die by construction; the clamp, grip and tail are what a spiral breaks.
+    add("tube_min_straight", std::isfinite(shortest) ? shortest : o.rotary.clamp_mm,
+        o.rotary.clamp_mm, true);
+    if (lra.rows.size() > 1) {
+      add("tube_grip", lra.rows.front().l, o.rotary.grip_mm, true);
+      add("tube_tail", lra.rows.back().l, o.rotary.tail_mm, true);
+    }
+  }
+  add("tube_tolerance", t.fit.max_deviation_mm, o.tolerance(), false);
   // And every place that breaks a limit, so the shop sees where.
   for (const FitIssue& issue : t.fit.issues) {
-    if (issue.name == "tolerance") continue;  // one figure for the whole tube, above
+    if (issue.name == "tolerance" || issue.name == "grip" || issue.name == "tail") continue;
     TubeCheck c;
     c.name = "tube_" + issue.name;
     c.value = issue.value;
@@ -37,6 +65,100 @@ TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {
     c.bend = issue.bend;
     t.checks.push_back(c);
   }
+  return t;
+}
+
+bool passes(const std::vector<Vec3>& axis, const TubeOptions& o, TubeAlternative& alt) {
+  try {
+    const TubeDesign d = designed(axis, o);
+    alt.bends = d.fit.path.bends();
+    alt.max_deviation_mm = d.fit.max_deviation_mm;
+    return d.pass();
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+/// Arc length from the inlet of the axis point nearest to q.
+double position_along(const std::vector<Vec3>& axis, const std::vector<double>& s, const Vec3& q) {
+  size_t best = 0;
+  for (size_t i = 1; i < axis.size(); ++i)
+    if ((axis[i] - q).squaredNorm() < (axis[best] - q).squaredNorm()) best = i;
+  return s[best];
+}
+
+/// The nearest changes that make the tube, each verified by its own fit: the smallest tolerance
+/// on a ladder; for rotary-draw, dies that would do and the free-form process; and the longest
+/// channel from the inlet that the bender can make as configured (its innermost turns dropped).
+std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const TubeDesign& t,
+                                          const TubeOptions& o) {
+  std::vector<TubeAlternative> out;
+  const bool rotary = o.process == BendProcess::kRotaryDraw;
+  for (double tol : {1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0}) {
+    if (tol <= o.tolerance()) continue;
+    TubeOptions q = o;
+    q.fit.tolerance_mm = q.rotary.tolerance_mm = tol;
+    TubeAlternative a{"tolerance", tol, "tolerance " + mm(tol) + " mm", 0, 0};
+    if (passes(axis, q, a)) {
+      out.push_back(a);
+      break;
+    }
+  }
+  if (rotary) {
+    for (double k : {2.0, 2.5, 3.0, 4.0, 5.0}) {
+      const double die = k * o.od_mm;
+      if (std::find(o.rotary.dies_mm.begin(), o.rotary.dies_mm.end(), die) !=
+          o.rotary.dies_mm.end())
+        continue;
+      TubeOptions q = o;
+      q.rotary.dies_mm = {die};
+      TubeAlternative a{"die", die, "a die of " + mm(die) + " mm (" + mm(k) + " x OD)", 0, 0};
+      if (passes(axis, q, a)) out.push_back(a);
+    }
+    TubeOptions q = o;
+    q.process = BendProcess::kFreeform;
+    q.fit.tolerance_mm = o.rotary.tolerance_mm;
+    q.fit.min_clr_mm = *std::min_element(o.rotary.dies_mm.begin(), o.rotary.dies_mm.end());
+    TubeAlternative a{"process", 0,
+                      "the freeform process, radii from " + mm(q.fit.min_clr_mm) + " mm", 0, 0};
+    if (passes(axis, q, a)) out.push_back(a);
+  }
+  // The first place along the axis that breaks a limit; the channel ended before it.
+  std::vector<double> s(axis.size(), 0.0);
+  for (size_t i = 1; i < axis.size(); ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  double first = t.fit.max_deviation_mm > o.tolerance() ? s[t.fit.worst_axis_point] : s.back();
+  for (const TubeCheck& c : t.checks)
+    if (!c.pass && c.has_at) first = std::min(first, position_along(axis, s, c.at));
+  // Bisect for the longest bendable prefix below the first failing place.
+  double lo = 0, hi = first;
+  TubeAlternative found{"drop_outlet_end", 0, "", 0, 0};
+  for (int step = 0; step < 6 && hi > 0.05 * s.back(); ++step) {
+    const double keep = step == 0 ? hi : 0.5 * (lo + hi);
+    std::vector<Vec3> prefix;
+    for (size_t i = 0; i < axis.size() && s[i] <= keep; ++i) prefix.push_back(axis[i]);
+    TubeAlternative a = found;
+    if (prefix.size() >= 2 && passes(prefix, o, a)) {
+      a.value = keep;
+      found = a;
+      lo = keep;
+      if (step == 0) break;
+    } else {
+      hi = keep;
+    }
+  }
+  if (found.value > 0) {
+    found.text = "end the channel " + mm(found.value) + " mm from its inlet (" +
+                 mm(100.0 * found.value / s.back()) + " % of the axis): drop the innermost turns";
+    out.push_back(found);
+  }
+  return out;
+}
+
+}  // namespace
+
+TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {
+  TubeDesign t = designed(axis, o);
+  if (!t.pass() && o.alternatives) t.alternatives = alternatives(axis, t, o);
   return t;
 }
 

@@ -1,25 +1,37 @@
 #pragma once
 /// \file tube_design.h
-/// One channel's tube, from its axis: the free-form fit, the LRA and machine tables, and the
-/// checks the bender's limits impose — the bending stage of `spiralcool run` and `spiralcool bend`.
+/// One channel's tube, from its axis: the fit for the configured process (free-form or
+/// rotary-draw), the LRA and machine tables, the checks the bender's limits impose, and — where
+/// they fail — the nearest changes that would make the tube (a looser tolerance, another die, the
+/// free-form process, a shorter channel), each tried by a fit of its own. The bending stage of
+/// `spiralcool run` and `spiralcool bend`.
 
 #include <string>
 #include <vector>
 
 #include "bending/arc_fit.h"
 #include "bending/machine_table.h"
+#include "bending/rotary_fit.h"
 
 namespace spiralcool {
 
+enum class BendProcess { kFreeform, kRotaryDraw };
+
 struct TubeOptions {
   double od_mm = 12, wall_mm = 1;
-  FreeformOptions fit;
+  BendProcess process = BendProcess::kFreeform;
+  FreeformOptions fit;   ///< free-form: smallest radius, shortest straight, tolerance
+  RotaryOptions rotary;  ///< rotary-draw: dies, clamp, grip, tail, tolerance
   MachineOptions machine;
+  bool alternatives = true;  ///< look for the nearest feasible changes when a check fails
+  double tolerance() const {
+    return process == BendProcess::kFreeform ? fit.tolerance_mm : rotary.tolerance_mm;
+  }
 };
 
 /// A check of the bending stage, as report.json lists it.
 struct TubeCheck {
-  std::string name;  ///< "tube_min_clr", "tube_min_straight", "tube_tolerance"
+  std::string name;  ///< "tube_min_clr", "tube_min_straight", "tube_tolerance", "tube_grip", …
   double value = 0, limit = 0;
   std::string compare;  ///< ">=" or "<="
   bool pass = true;
@@ -28,10 +40,21 @@ struct TubeCheck {
   int bend = 0;
 };
 
+/// A change to the job that makes this tube, found by fitting it.
+struct TubeAlternative {
+  std::string change;  ///< "tolerance", "die", "process", "drop_outlet_end"
+  double value = 0;    ///< the tolerance or die radius (mm), or the length kept (mm)
+  std::string text;    ///< one line for the designer
+  size_t bends = 0;
+  double max_deviation_mm = 0;
+};
+
 struct TubeDesign {
-  FreeformFit fit;
+  BendProcess process = BendProcess::kFreeform;
+  TubeFit fit;
   MachineTable machine;
-  std::vector<TubeCheck> checks;  ///< the three limits, then one failing entry per place
+  std::vector<TubeCheck> checks;  ///< the limits as a whole, then one failing entry per place
+  std::vector<TubeAlternative> alternatives;  ///< when a check fails: what would pass
   bool pass() const {
     for (const auto& c : checks)
       if (!c.pass) return false;
@@ -39,7 +62,9 @@ struct TubeDesign {
   }
 };
 
-/// \throw InputError as fit_freeform() and machine_table().
+/// \throw InputError as fit_freeform(), fit_rotary() and machine_table().
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& options);
+
+const char* to_string(BendProcess process);
 
 }  // namespace spiralcool

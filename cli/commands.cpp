@@ -199,6 +199,13 @@ TubeOptions tube_options_of(const Job& job) {
   o.fit.min_clr_mm = job.min_clr();
   o.fit.min_straight_mm = job.min_straight_mm;
   o.fit.tolerance_mm = job.tolerance_mm;
+  o.process =
+      job.bender_process == "rotary-draw" ? BendProcess::kRotaryDraw : BendProcess::kFreeform;
+  o.rotary.dies_mm = job.dies();
+  o.rotary.clamp_mm = std::max(job.clamp(), job.min_straight_mm);
+  o.rotary.grip_mm = job.grip_mm;
+  o.rotary.tail_mm = job.tail_mm;
+  o.rotary.tolerance_mm = job.tolerance_mm;
   o.machine.springback_fixed_deg = job.springback_fixed_deg;
   o.machine.springback_per_deg = job.springback_per_deg;
   o.machine.elongation_per_bend_mm = job.elongation_per_bend_mm;
@@ -296,7 +303,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
                                                  : Linking::kBest;
   o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
   // No turn may be tighter than the bender's smallest radius: the spiral stops before it.
-  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, job.min_clr());
+  // No turn tighter than the bender's smallest radius: the freeform minimum, or the smallest die.
+  const std::vector<double> dies = job.dies();
+  const double bend_radius = job.bender_process == "rotary-draw"
+                                 ? *std::min_element(dies.begin(), dies.end())
+                                 : job.min_clr();
+  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, bend_radius);
   o.block_margin_mm = job.block_margin_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
   auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };
@@ -435,6 +447,9 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
   if (f.min_clr_mm > 0) job.min_clr_mm = f.min_clr_mm;
   if (f.tolerance_mm > 0) job.tolerance_mm = f.tolerance_mm;
   if (f.min_straight_mm >= 0) job.min_straight_mm = f.min_straight_mm;
+  if (!f.process.empty()) job.bender_process = f.process;
+  if (!f.dies.empty()) job.dies_mm = f.dies;
+  if (f.clamp_mm >= 0) job.clamp_mm = f.clamp_mm;
   if (!(2 * job.tube_wall_mm < job.tube_od_mm))
     throw InputError("--wall: must be less than half the --od");
   echo_job(job);

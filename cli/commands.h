@@ -4,6 +4,7 @@
 /// all-or-nothing and returns the exit status of the contract (0 done, 1 a check failed).
 
 #include <string>
+#include <vector>
 
 namespace spiralcool::cli {
 
@@ -39,6 +40,9 @@ struct BendFlags {
   std::string out;
   std::string job;  ///< optional: its [tube] and [bender]
   double od_mm = -1, wall_mm = -1, min_clr_mm = -1, tolerance_mm = -1, min_straight_mm = -1;
+  std::string process;       ///< "freeform" or "rotary-draw"; empty: the job's
+  std::vector<double> dies;  ///< rotary-draw die radii; empty: the job's
+  double clamp_mm = -1;
 };
 
 int run_bdm(const BdmFlags& flags, const CommonFlags& common);

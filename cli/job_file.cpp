@@ -330,10 +330,10 @@ Job read_job(const std::string& path) {
       in.fail("[tube] wall", "must be less than half the od");
   }
   if (const toml::table* t = in.section(root, "bender")) {
-    in.only(
-        *t, "bender",
-        {"process", "min_clr", "dies", "min_straight", "grip", "tail", "max_angle", "tolerance",
-         "springback_fixed", "springback_per_deg", "elongation_per_bend", "rotation", "bend_from"});
+    in.only(*t, "bender",
+            {"process", "min_clr", "dies", "clamp", "min_straight", "grip", "tail", "max_angle",
+             "tolerance", "springback_fixed", "springback_per_deg", "elongation_per_bend",
+             "rotation", "bend_from"});
     in.string(*t, "[bender]", "process", j.bender_process, {"freeform", "rotary-draw"});
     in.string(*t, "[bender]", "rotation", j.rotation, {"ccw", "cw"});
     in.string(*t, "[bender]", "bend_from", j.bend_from, {"start", "end"});
@@ -350,7 +350,20 @@ Job read_job(const std::string& path) {
       in.number(*t, "[bender]", key, *out, false);
     for (double x : {j.min_straight_mm, j.grip_mm, j.tail_mm, j.elongation_per_bend_mm})
       if (x < 0) in.fail("[bender]", "lengths must not be negative");
-    if (t->get("dies")) in.fail("[bender] dies", "rotary-draw dies are not supported yet");
+    if (in.number(*t, "[bender]", "clamp", v, false)) j.clamp_mm = v;
+    if (j.clamp_mm && *j.clamp_mm < 0) in.fail("[bender] clamp", "must not be negative");
+    if (const toml::node* d = t->get("dies")) {
+      const toml::array* a = d->as_array();
+      if (!a || a->empty()) in.fail("[bender] dies", "must be an array of die radii (mm)");
+      std::vector<double> dies;
+      for (const auto& e : *a) {
+        std::optional<double> r = e.value<double>();
+        if (!e.is_number() || !r || !std::isfinite(*r) || !(*r > 0))
+          in.fail("[bender] dies", "every die radius must be a positive number (mm)");
+        dies.push_back(*r);
+      }
+      j.dies_mm = dies;
+    }
   }
   if (const toml::node* k = root.get("keep_out")) {
     const toml::array* a = k->as_array();
@@ -465,6 +478,10 @@ void echo_job(Job& j) {
        {{"process", j.bender_process},
         {"min_clr", j.min_clr()},
         {"min_clr_from", j.min_clr_mm ? "given" : "default: 3 x od"},
+        {"dies", j.dies()},
+        {"dies_from", j.dies_mm.empty() ? "default: one die at min_clr" : "given"},
+        {"clamp", j.clamp()},
+        {"clamp_from", j.clamp_mm ? "given" : "default: 3 x od"},
         {"min_straight", j.min_straight_mm},
         {"tolerance", j.tolerance_mm},
         {"grip", j.grip_mm},

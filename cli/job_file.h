@@ -62,6 +62,12 @@ struct Job {
   double springback_fixed_deg = 0, springback_per_deg = 0, elongation_per_bend_mm = 0;
   std::string rotation = "ccw", bend_from = "start";
   double min_clr() const { return min_clr_mm ? *min_clr_mm : 3.0 * tube_od_mm; }
+  std::vector<double> dies_mm;     ///< rotary-draw die radii; none: one die at min_clr()
+  std::optional<double> clamp_mm;  ///< rotary-draw clamp length; none: 3 × OD
+  std::vector<double> dies() const {
+    return dies_mm.empty() ? std::vector<double>{min_clr()} : dies_mm;
+  }
+  double clamp() const { return clamp_mm ? *clamp_mm : 3.0 * tube_od_mm; }
   // [output]
   std::string out_dir = "out";
   bool step = true, drawings = true;

@@ -107,6 +107,12 @@ int main(int argc, char** argv) {
   bend_cmd
       ->add_option("--min-straight", bend.min_straight_mm, "shortest straight between bends, mm")
       ->check(length_mm(true));
+  bend_cmd->add_option("--process", bend.process, "freeform (default) or rotary-draw")
+      ->check(CLI::IsMember({"freeform", "rotary-draw"}));
+  bend_cmd->add_option("--die", bend.dies, "rotary-draw die radius, mm (repeat for several)")
+      ->check(length_mm(false));
+  bend_cmd->add_option("--clamp", bend.clamp_mm, "rotary-draw clamp length, mm (default 3 x OD)")
+      ->check(length_mm(true));
   bend_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
   try {

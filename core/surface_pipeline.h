@@ -66,12 +66,12 @@ struct ChannelAxis {
                         ///< free boundary", "fermat"
   double coverage_share = 0;  ///< of its region (own BDM > W/2): share within 0.6·W of the axis
   int drag_failures = 0;
-  bool faired = false;            ///< moved to stay above the minimum radius (axis_fairing.h)
-  double fairing_shift_mm = 0;    ///< largest move of a point from the spiral as laid
+  bool faired = false;          ///< moved to stay above the minimum radius (axis_fairing.h)
+  double fairing_shift_mm = 0;  ///< largest move of a point from the spiral as laid
   Vec3 fairing_shift_at = Vec3::Zero();
   double fairing_cut_mm = 0;        ///< length dropped at the outlet end: no bendable way through
   double fairing_cut_inlet_mm = 0;  ///< and at the inlet end
-  double tightest_radius_mm = 0;  ///< tightest circle through points 4 mm either side, as written
+  double tightest_radius_mm = 0;    ///< tightest circle through points 4 mm either side, as written
 };
 
 /// One verified property of the design, as listed in report.json's `checks`.

@@ -101,12 +101,12 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"min_self_distance_mm", num(c.min_self_distance_mm)},
                         {"tightest_radius_mm", num(c.tightest_radius_mm)}});
     if (c.faired)
-      channels.back()["fairing"] = {
-          {"max_shift_mm", num(c.fairing_shift_mm)},
-          {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},
-          {"dropped_at_outlet_mm", num(c.fairing_cut_mm)},
-          {"at", {num(c.fairing_shift_at.x()), num(c.fairing_shift_at.y()),
-                  num(c.fairing_shift_at.z())}}};
+      channels.back()["fairing"] = {{"max_shift_mm", num(c.fairing_shift_mm)},
+                                    {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},
+                                    {"dropped_at_outlet_mm", num(c.fairing_cut_mm)},
+                                    {"at",
+                                     {num(c.fairing_shift_at.x()), num(c.fairing_shift_at.y()),
+                                      num(c.fairing_shift_at.z())}}};
   }
   r["channels"] = channels;
   r["area_without_channel_mm2"] = num(uncovered);
@@ -142,17 +142,31 @@ bool all_checks_pass(const PartDesign& d) {
 }
 
 nlohmann::json tube_block(const TubeDesign& t, const TubeOptions& o) {
-  return {{"od_mm", o.od_mm},
-          {"wall_mm", o.wall_mm},
-          {"process", "freeform"},
-          {"cut_length_mm", num(t.fit.lra.cut_length_mm)},
-          {"machine_cut_length_mm", num(t.machine.cut_length_mm)},
-          {"bends", t.fit.path.bends()},
-          {"bends_per_m", num(t.fit.bends_per_m)},
-          {"min_clr_mm", num(t.fit.lra.min_clr_mm)},
-          {"min_straight_mm", num(t.fit.lra.min_straight_mm)},
-          {"max_deviation_mm", num(t.fit.max_deviation_mm)},
-          {"feasible", t.pass()}};
+  nlohmann::json alternatives = nlohmann::json::array();
+  for (const TubeAlternative& a : t.alternatives)
+    alternatives.push_back({{"change", a.change},
+                            {"value", num(a.value)},
+                            {"text", a.text},
+                            {"bends", a.bends},
+                            {"max_deviation_mm", num(a.max_deviation_mm)}});
+  nlohmann::json j = {{"od_mm", o.od_mm},
+                      {"wall_mm", o.wall_mm},
+                      {"process", to_string(t.process)},
+                      {"cut_length_mm", num(t.fit.lra.cut_length_mm)},
+                      {"machine_cut_length_mm", num(t.machine.cut_length_mm)},
+                      {"bends", t.fit.path.bends()},
+                      {"bends_per_m", num(t.fit.bends_per_m)},
+                      {"min_clr_mm", num(t.fit.lra.min_clr_mm)},
+                      {"min_straight_mm", num(t.fit.lra.min_straight_mm)},
+                      {"max_deviation_mm", num(t.fit.max_deviation_mm)},
+                      {"feasible", t.pass()}};
+  if (t.process == BendProcess::kRotaryDraw) {
+    j["dies_mm"] = o.rotary.dies_mm;
+    j["clamp_mm"] = o.rotary.clamp_mm;
+  }
+  // Only for a tube that cannot be made as configured: the nearest changes that would make it.
+  if (!t.pass()) j["alternatives"] = alternatives;
+  return j;
 }
 
 void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::string& channel) {

@@ -29,7 +29,8 @@ if(SPIRALCOOL_BENCHMARKS)
   target_link_libraries(bending_bench PRIVATE spiralcool_bending benchmark::benchmark)
 endif()
 
-add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp)
+add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp
+  bending/rotary_fit_test.cpp)
 target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
 target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)

@@ -41,7 +41,7 @@ TEST(ArcFit, HelixGetsItsOwnRadiusWithinTolerance) {
   FreeformOptions o;
   o.min_clr_mm = 36;
   o.tolerance_mm = 0.5;
-  const FreeformFit f = fit_freeform(helix(R, c, 3, 1.0), o);
+  const TubeFit f = fit_freeform(helix(R, c, 3, 1.0), o);
   EXPECT_TRUE(f.issues.empty());
   EXPECT_LE(f.max_deviation_mm, 0.5);
   ASSERT_GT(f.path.bends(), 10u);
@@ -54,7 +54,7 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
   const double a = 40, b = 20 / (2 * M_PI);
   FreeformOptions o;
   o.min_clr_mm = 30;
-  const FreeformFit f = fit_freeform(archimedes(a, b, 4, 1.0), o);
+  const TubeFit f = fit_freeform(archimedes(a, b, 4, 1.0), o);
   EXPECT_TRUE(f.issues.empty());
   EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
   // Curvature of r = a + bθ: (r² + 2b²) / (r² + b²)^(3/2); compare at each bend's point.
@@ -72,7 +72,7 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
 TEST(ArcFit, TurnsTighterThanTheSmallestRadiusAreReportedWhereTheyAre) {
   // A spiral whose inner turns have radii below 50 mm, with min_clr 50: every such bend is listed.
   const FreeformOptions o{50.0, 0.0, 0.5};
-  const FreeformFit f = fit_freeform(archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
+  const TubeFit f = fit_freeform(archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
   ASSERT_FALSE(f.issues.empty());
   for (const auto& issue : f.issues) {
     if (issue.name != "min_clr") continue;

@@ -493,6 +493,9 @@ TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
       {"unknown_plastic", "[material]\nplastic = \"unobtainium\"\n", "not in the library"},
       {"pin_outside", "[part]\nbuiltin = \"helmet\"\n[[ejector_pin]]\nat = [0, 0, 900]\n",
        "ejector pin 1 at"},
+      {"no_dies", "[bender]\nprocess = \"rotary-draw\"\ndies = []\n", "[bender] dies"},
+      {"negative_die", "[bender]\ndies = [36, -4]\n", "[bender] dies: every die radius"},
+      {"bad_process", "[bender]\nprocess = \"press\"\n", "[bender] process"},
   };
   for (const Case& c : cases) {
     const fs::path job = scratch() / (std::string(c.name) + ".toml");
@@ -567,6 +570,31 @@ TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
   EXPECT_GE(tube["min_clr_mm"].get<double>(), 36.0);
   EXPECT_LE(tube["max_deviation_mm"].get<double>(), 0.5);
   EXPECT_TRUE(fs::exists(out / "tube_h_lra.csv"));
+  // On a rotary-draw bender with one 3 × OD die the same helix cannot be held within 0.5 mm by
+  // straights of the clamp's 36 mm: exit 1, the limit named on stderr, each short straight in the
+  // report with its place, and the freeform process among the alternatives.
+  const fs::path rotary = scratch() / "bend_rotary";
+  const Outcome rr =
+      run("bend " + axes.string() + " --out " + rotary.string() + " --od 12 --process rotary-draw");
+  ASSERT_EQ(rr.status, 1) << rr.err;
+  EXPECT_NE(rr.err.find("check tube_min_straight (channel h) failed"), std::string::npos) << rr.err;
+  const auto rotary_report = nlohmann::json::parse(slurp(rotary / "report.json"));
+  const auto& rtube = rotary_report["channels"][0]["tube"];
+  EXPECT_EQ(rtube["process"], "rotary-draw");
+  EXPECT_EQ(rtube["dies_mm"], nlohmann::json::array({36.0}));
+  EXPECT_EQ(rtube["feasible"], false);
+  EXPECT_LE(rtube["max_deviation_mm"].get<double>(), 0.5);
+  int placed = 0;
+  for (const auto& c : rotary_report["checks"])
+    if (c["name"] == "tube_min_straight" && c.contains("at")) {
+      ++placed;
+      EXPECT_LT(c["value"].get<double>(), 36.0);
+      EXPECT_EQ(c["pass"], false);
+    }
+  EXPECT_GT(placed, 10);
+  bool freeform = false;
+  for (const auto& a : rtube["alternatives"]) freeform = freeform || a["change"] == "process";
+  EXPECT_TRUE(freeform) << rtube.dump();
   // Bad axes: one line each, nothing written.
   struct Case {
     const char* name;

@@ -48,13 +48,8 @@ struct Faired {
 // surface, each corner cut by about a fillet's R (√2 − 1) and the middle of every side in place.
 TEST(AxisFairing, SquareCornersBecomeFilletsOfTheRadius) {
   Faired f;
-  const std::vector<Vec3> laid = polyline({{150, 50, 0},
-                                           {250, 50, 0},
-                                           {250, 250, 0},
-                                           {50, 250, 0},
-                                           {50, 60, 0},
-                                           {140, 60, 0}},
-                                          2.0);
+  const std::vector<Vec3> laid = polyline(
+      {{150, 50, 0}, {250, 50, 0}, {250, 250, 0}, {50, 250, 0}, {50, 60, 0}, {140, 60, 0}}, 2.0);
   const double R = 36.0;
   const FairingResult r = f.fair(laid, R);
   ASSERT_TRUE(r.changed);
@@ -96,9 +91,8 @@ TEST(AxisFairing, ABendableAxisIsLeftAlone) {
 // bendable run, and that run is bendable.
 TEST(AxisFairing, AnUnbendableHairpinIsDroppedAndTheLongestRunKept) {
   Faired f;
-  const std::vector<Vec3> laid =
-      polyline({{20, 100, 0}, {260, 100, 0}, {260, 101, 0}, {20, 101, 0}, {20, 102, 0}, {120, 102, 0}},
-               1.0);
+  const std::vector<Vec3> laid = polyline(
+      {{20, 100, 0}, {260, 100, 0}, {260, 101, 0}, {20, 101, 0}, {20, 102, 0}, {120, 102, 0}}, 1.0);
   const FairingResult r = f.fair(laid, 36.0);
   ASSERT_TRUE(r.changed);
   ASSERT_TRUE(r.cut);

@@ -1,0 +1,107 @@
+#include "bending/rotary_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bending/tube_design.h"
+#include "core/errors.h"
+
+using namespace spiralcool;
+
+namespace {
+
+/// Planar Archimedean spiral r = a + b·φ sampled every `step` mm.
+std::vector<Vec3> archimedes(double a, double b, double turns, double step) {
+  std::vector<Vec3> p;
+  double phi = 0;
+  while (phi < 2 * M_PI * turns) {
+    const double r = a + b * phi;
+    p.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
+    phi += step / std::hypot(r, b);
+  }
+  return p;
+}
+
+double distance_to(const std::vector<Vec3>& line, const Vec3& q) {
+  double best = 1e300;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec3 ab = line[i + 1] - line[i];
+    const double t = std::clamp((q - line[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (line[i] + t * ab - q).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+// An axis a rotary-draw bender made — straights and arcs of the die's radius, in three planes —
+// is fitted within the tolerance on the die alone, turning through the axis' 270° in all, with its
+// three 90° bends within 4 mm of where they were made. (Not yet as itself: the spline leaves a
+// few-degree correction beside two of the die arcs, on a straight shorter than the clamp, which is
+// reported.)
+TEST(RotaryFit, ADieBentAxisIsFittedOnTheDieWithItsBendsInPlace) {
+  TubePath made;
+  made.points = {{0, 0, 0}, {200, 0, 0}, {200, 150, 0}, {200, 150, 120}, {50, 150, 120}};
+  made.clr = {0, 36, 36, 36, 0};
+  const std::vector<Vec3> axis = sample_path(made, lra_from_path(made), 0.5);
+  RotaryOptions o;  // one 36 mm die, clamp 36 mm, tolerance 0.5 mm
+  const TubeFit fit = fit_rotary(axis, o);
+  EXPECT_LE(fit.max_deviation_mm, 0.5);
+  double turned = 0;
+  std::vector<Vec3> big;
+  for (size_t i = 1; i <= fit.path.bends(); ++i) {
+    EXPECT_DOUBLE_EQ(fit.path.clr[i], 36.0);
+    turned += fit.lra.rows[i - 1].a;
+    if (fit.lra.rows[i - 1].a > 60) big.push_back(fit.path.points[i]);
+  }
+  EXPECT_NEAR(turned, 270.0, 1.0);
+  ASSERT_EQ(big.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_LT((big[i] - made.points[i + 1]).norm(), 4.0) << i;
+  EXPECT_LE(fit.path.bends(), 5u);
+  for (const FitIssue& issue : fit.issues) {
+    EXPECT_EQ(issue.name, "min_straight");
+    EXPECT_LT(issue.value, 36.0);
+  }
+}
+
+// A spiral of turns 60 to 150 mm in radius cannot be rotary-drawn within 0.5 mm on a 36 mm die
+// with a 36 mm clamp (chords of √(8ρε) ≈ 16–25 mm): the fit holds the tolerance, every straight
+// below the clamp is reported at its place on the tube, and the alternatives name the freeform
+// process, which can make it.
+TEST(RotaryFit, ASpiralIsReportedInfeasibleWithPlacesAndAlternatives) {
+  const std::vector<Vec3> axis = archimedes(60.0, 90.0 / (2 * M_PI * 3), 3.0, 1.0);
+  TubeOptions o;
+  o.process = BendProcess::kRotaryDraw;
+  const TubeDesign t = design_tube(axis, o);
+  EXPECT_FALSE(t.pass());
+  EXPECT_LE(t.fit.max_deviation_mm, 0.5);
+  int places = 0;
+  for (const TubeCheck& c : t.checks) {
+    if (c.name != "tube_min_straight" || !c.has_at) continue;
+    ++places;
+    EXPECT_FALSE(c.pass);
+    EXPECT_LT(c.value, 36.0);
+    EXPECT_EQ(c.limit, 36.0);
+    EXPECT_LT(distance_to(axis, c.at), 2.0);  // the middle of a chord, near the axis
+  }
+  EXPECT_GT(places, 10);
+  for (size_t i = 1; i <= t.fit.path.bends(); ++i) EXPECT_DOUBLE_EQ(t.fit.path.clr[i], 36.0);
+  bool freeform = false;
+  for (const TubeAlternative& a : t.alternatives) {
+    freeform = freeform || a.change == "process";
+    EXPECT_FALSE(a.text.empty());
+  }
+  EXPECT_TRUE(freeform);
+}
+
+TEST(RotaryFit, BadOptionsAreRefused) {
+  const std::vector<Vec3> axis = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}};
+  RotaryOptions o;
+  o.dies_mm = {};
+  EXPECT_THROW(fit_rotary(axis, o), InputError);
+  o.dies_mm = {-5};
+  EXPECT_THROW(fit_rotary(axis, o), InputError);
+  o.dies_mm = {36};
+  EXPECT_THROW(fit_rotary({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, o), InputError);
+}
