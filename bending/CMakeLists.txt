@@ -5,6 +5,8 @@ add_library(spiralcool_bending STATIC
   arc_fit.cpp
   rotary_fit.h
   rotary_fit.cpp
+  legs.h
+  legs.cpp
   machine_table.h
   machine_table.cpp
   tube_design.h

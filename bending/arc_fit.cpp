@@ -376,8 +376,10 @@ std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_
   return smoothed_within(axis, 6.0, tolerance_mm / 3.0);
 }
 
-TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
-                    double setting) {
+namespace {
+/// measure_fit() with the axis already in a grid (the fits measure many candidates).
+TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, TubePath path,
+                   double tolerance_mm, double setting) {
   TubeFit fit;
   for (size_t i = 1; i < axis.size(); ++i) fit.axis_length_mm += (axis[i] - axis[i - 1]).norm();
   fit.chord_tolerance_mm = setting;
@@ -385,7 +387,6 @@ TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double toleran
   fit.lra = lra_from_path(fit.path);
   // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
   // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
-  const SegmentGrid axis_grid(axis, 4.0 * tolerance_mm);
   const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * tolerance_mm);
   const SegmentGrid line_grid(line, 4.0 * tolerance_mm);
   for (const Vec3& q : line)
@@ -402,6 +403,14 @@ TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double toleran
   return fit;
 }
 
+}  // namespace
+
+TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
+                    double setting) {
+  const SegmentGrid axis_grid(axis, 4.0 * tolerance_mm);
+  return measure_on(axis, axis_grid, std::move(path), tolerance_mm, setting);
+}
+
 TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   if (!(o.min_clr_mm > 0) || !(o.tolerance_mm > 0) || !(o.min_straight_mm >= 0))
     throw InputError("bender: min_clr and tolerance must be > 0, min_straight ≥ 0");
@@ -414,8 +423,9 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   // smoothed within a third of the tolerance; the deviation is still measured from the axis.
   const std::vector<Vec3> smooth = smoothed_axis(axis, o.tolerance_mm);
   const ArcLength arc_length(smooth);
+  const SegmentGrid axis_grid(axis, 4.0 * o.tolerance_mm);
   auto measure_path = [&](TubePath path, double setting) {
-    return measure_fit(axis, std::move(path), o.tolerance_mm, setting);
+    return measure_on(axis, axis_grid, std::move(path), o.tolerance_mm, setting);
   };
   auto measure = [&](std::vector<Vec3> v, double setting) {
     return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm, o.min_clr_mm),
@@ -448,13 +458,15 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   // Tangent points: up to the spacing whose sagitta on the smallest allowed radius is twice the
   // tolerance, each interval's arc within a share of the tolerance, tightened if the whole is not.
   const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
-  for (double share = 0.8; share > 0.2; share *= 0.7) {
+  // Tightened until within the tolerance with no bend below min_clr (a tighter share moves the
+  // tangent points, and with them the places where neighbouring arcs crowd each other).
+  for (double share = 0.8; share > 0.15; share *= 0.7) {
     auto [v, t] =
         tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, o.min_clr_mm, 4.0);
     TubeFit fit = measure_lengths(v, t, share);
-    const bool within = fit.max_deviation_mm <= o.tolerance_mm;
+    const bool clean = fit.max_deviation_mm <= o.tolerance_mm && tight(fit) == 0;
     consider(std::move(fit));
-    if (within) break;
+    if (clean) break;
   }
   // Douglas–Peucker only when the arc spline did not do: within the tolerance and nowhere tighter
   // than the smallest radius.

@@ -21,50 +21,52 @@ std::string mm(double v) {
   return b;
 }
 
+/// The checks of a fitted tube, from its path and LRA table (and the fit's measured deviation):
+/// the limits as a whole, then every place that breaks one.
+std::vector<TubeCheck> checks_of(const TubeFit& fit, const TubeOptions& o) {
+  std::vector<TubeCheck> out;
+  const bool freeform = o.process == BendProcess::kFreeform;
+  const auto& lra = fit.lra;
+  const auto& path = fit.path;
+  auto add = [&](std::string name, double value, double limit, bool at_least) {
+    out.push_back({std::move(name), value, limit, at_least ? ">=" : "<=",
+                   at_least ? value >= limit - 1e-9 : value <= limit + 1e-9});
+  };
+  auto place = [&](std::string name, double value, double limit, const Vec3& at, size_t bend) {
+    TubeCheck c{std::move(name), value, limit, ">=", false, true, at, static_cast<int>(bend)};
+    out.push_back(c);
+  };
+  double shortest = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i + 1 < lra.rows.size(); ++i) shortest = std::min(shortest, lra.rows[i].l);
+  const double min_clr = freeform ? o.fit.min_clr_mm : 0.0;
+  const double clamp = freeform ? o.fit.min_straight_mm : o.rotary.clamp_mm;
+  if (freeform) add("tube_min_clr", path.bends() ? lra.min_clr_mm : min_clr, min_clr, true);
+  add("tube_min_straight", std::isfinite(shortest) ? shortest : clamp, clamp, true);
+  if (!freeform && lra.rows.size() > 1) {
+    add("tube_grip", lra.rows.front().l, o.rotary.grip_mm, true);
+    add("tube_tail", lra.rows.back().l, o.rotary.tail_mm, true);
+  }
+  add("tube_tolerance", fit.max_deviation_mm, o.tolerance(), false);
+  // Every place that breaks a limit, so the shop sees where: a bend at its intersection point, a
+  // straight at the middle of its segment. (Rotary-draw arcs are on a die by construction.)
+  for (size_t i = 1; i <= path.bends(); ++i)
+    if (path.clr[i] < min_clr - 1e-9)
+      place("tube_min_clr", path.clr[i], min_clr, path.points[i], i);
+  for (size_t i = 1; i + 1 < lra.rows.size(); ++i)
+    if (lra.rows[i].l < clamp - 1e-9)
+      place("tube_min_straight", lra.rows[i].l, clamp, 0.5 * (path.points[i] + path.points[i + 1]),
+            i + 1);
+  return out;
+}
+
 /// The fit and its checks, without alternatives.
 TubeDesign designed(const std::vector<Vec3>& axis, const TubeOptions& o) {
   TubeDesign t;
   t.process = o.process;
-  const bool freeform = o.process == BendProcess::kFreeform;
-  t.fit = freeform ? fit_freeform(axis, o.fit) : fit_rotary(axis, o.rotary);
+  t.fit =
+      o.process == BendProcess::kFreeform ? fit_freeform(axis, o.fit) : fit_rotary(axis, o.rotary);
   t.machine = machine_table(t.fit.lra, o.machine);
-  const auto& lra = t.fit.lra;
-  auto add = [&](std::string name, double value, double limit, bool at_least) {
-    t.checks.push_back({std::move(name), value, limit, at_least ? ">=" : "<=",
-                        at_least ? value >= limit - 1e-9 : value <= limit + 1e-9});
-  };
-  // The tube as a whole: its tightest bend, its shortest straight between bends, its deviation.
-  double shortest = std::numeric_limits<double>::infinity();
-  for (size_t i = 1; i + 1 < lra.rows.size(); ++i) shortest = std::min(shortest, lra.rows[i].l);
-  if (freeform) {
-    add("tube_min_clr", t.fit.path.bends() ? lra.min_clr_mm : o.fit.min_clr_mm, o.fit.min_clr_mm,
-        true);
-    add("tube_min_straight", std::isfinite(shortest) ? shortest : o.fit.min_straight_mm,
-        o.fit.min_straight_mm, true);
-  } else {
-    // Every arc is on a die by construction; the clamp, grip and tail are what a spiral breaks.
-    add("tube_min_straight", std::isfinite(shortest) ? shortest : o.rotary.clamp_mm,
-        o.rotary.clamp_mm, true);
-    if (lra.rows.size() > 1) {
-      add("tube_grip", lra.rows.front().l, o.rotary.grip_mm, true);
-      add("tube_tail", lra.rows.back().l, o.rotary.tail_mm, true);
-    }
-  }
-  add("tube_tolerance", t.fit.max_deviation_mm, o.tolerance(), false);
-  // And every place that breaks a limit, so the shop sees where.
-  for (const FitIssue& issue : t.fit.issues) {
-    if (issue.name == "tolerance" || issue.name == "grip" || issue.name == "tail") continue;
-    TubeCheck c;
-    c.name = "tube_" + issue.name;
-    c.value = issue.value;
-    c.limit = issue.limit;
-    c.compare = ">=";
-    c.pass = false;
-    c.has_at = true;
-    c.at = issue.at;
-    c.bend = issue.bend;
-    t.checks.push_back(c);
-  }
+  t.checks = checks_of(t.fit, o);
   return t;
 }
 
@@ -155,6 +157,15 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
 }
 
 }  // namespace
+
+void replace_path(TubeDesign& t, TubePath path, const TubeOptions& o) {
+  t.fit.path = std::move(path);
+  t.fit.lra = lra_from_path(t.fit.path);
+  t.fit.bends_per_m =
+      1000.0 * static_cast<double>(t.fit.path.bends()) / std::max(t.fit.lra.cut_length_mm, 1e-9);
+  t.machine = machine_table(t.fit.lra, o.machine);
+  t.checks = checks_of(t.fit, o);
+}
 
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {
   TubeDesign t = designed(axis, o);

@@ -38,6 +38,7 @@ struct TubeCheck {
   bool has_at = false;
   Vec3 at = Vec3::Zero();  ///< where, when it concerns one place
   int bend = 0;
+  std::string to;  ///< what a clearance is measured to ("part", "channel core-1", …)
 };
 
 /// A change to the job that makes this tube, found by fitting it.
@@ -64,6 +65,11 @@ struct TubeDesign {
 
 /// \throw InputError as fit_freeform(), fit_rotary() and machine_table().
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& options);
+
+/// The tube made along another path — the fitted axis with its legs spliced on — keeping the fit's
+/// measured deviation: LRA and machine tables and the checks recomputed from the new path.
+/// \throw InputError as lra_from_path().
+void replace_path(TubeDesign& tube, TubePath path, const TubeOptions& options);
 
 const char* to_string(BendProcess process);
 

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bending/legs.h"
 #include "bending/tube_design.h"
 #include "cli/job_file.h"
 #include "core/errors.h"
@@ -302,7 +303,6 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
                       : job.linking == "winding" ? Linking::kWinding
                                                  : Linking::kBest;
   o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
-  // No turn may be tighter than the bender's smallest radius: the spiral stops before it.
   // No turn tighter than the bender's smallest radius: the freeform minimum, or the smallest die.
   const std::vector<double> dies = job.dies();
   const double bend_radius = job.bender_process == "rotary-draw"
@@ -355,8 +355,10 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     const std::string rows = regions_csv(s.name, s.design.face_region);
     regions += rows.substr(rows.find('\n') + 1);
   }
-  // The bending stage: every channel's tube and its tables.
+  // The bending stage: every channel's legs out of the block, its tube and its tables.
   const TubeOptions tube_options = tube_options_of(job);
+  const Vec3 draw = o.halves.draw.normalized();
+  // First each axis' tube, so that the legs leave along its first and last straights.
   std::vector<TubeDesign> tubes;
   for (const auto& c : d.channels) {
     try {
@@ -364,7 +366,62 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     } catch (const InputError& e) {
       throw DesignError("channel " + c.id + ": " + e.what());
     }
-    const TubeDesign& t = tubes.back();
+  }
+  std::vector<RouteInput> to_route;
+  for (size_t i = 0; i < d.channels.size(); ++i) {
+    const ChannelAxis& c = d.channels[i];
+    const Vec3 back = d.channel_surface[i].rfind("cavity", 0) == 0 ? draw : Vec3(-draw);
+    const auto& tp = tubes[i].fit.path.points;
+    RouteInput in{c.id,
+                  c.points,
+                  (tp[0] - tp[1]).normalized(),
+                  (tp[tp.size() - 1] - tp[tp.size() - 2]).normalized(),
+                  {},
+                  {}};
+    // Out of the back face along ±draw, else the nearest side; a Fermat channel, both of whose
+    // ends sit on its region's boundary, the other way round.
+    const bool fermat = o.surface.pattern == Pattern::kFermat;
+    for (int e = 0; e < 2; ++e) {
+      const Vec3 side = nearest_side_face(e ? c.points.back() : c.points.front(), d.block, draw);
+      (e ? in.outlet_directions : in.inlet_directions) =
+          fermat ? std::vector<Vec3>{side, back} : std::vector<Vec3>{back, side};
+    }
+    to_route.push_back(std::move(in));
+  }
+  LegOptions legs;
+  legs.block = d.block;
+  // A die's radius exactly on a rotary-draw bender; a little above the minimum on a free-form one,
+  // so the fitted arcs keep above it.
+  legs.radius_mm = job.bender_process == "rotary-draw" ? bend_radius : 1.1 * bend_radius;
+  LegObstacles obstacles;
+  for (const auto& c : d.channels) obstacles.axes.push_back(c.points);
+  obstacles.part = &part.mesh;
+  obstacles.zones = o.keep_outs;
+  obstacles.clearance.tube_od_mm = job.tube_od_mm;
+  obstacles.clearance.min_tube_gap_mm = job.min_tube_gap_mm;
+  obstacles.clearance.min_steel_mm = job.min_steel_mm;
+  // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
+  // free-form one a short straight, so that the fit does not fold the two arcs into one tighter.
+  const double via_mm = job.bender_process == "rotary-draw" ? job.clamp() : 0.25 * legs.radius_mm;
+  const std::vector<ChannelRoute> routes = route_legs(to_route, legs, obstacles, via_mm);
+  const std::vector<LegClash> clashes = leg_clashes(routes, obstacles);
+  for (size_t i = 0; i < d.channels.size(); ++i) {
+    const ChannelAxis& c = d.channels[i];
+    TubeDesign& t = tubes[i];
+    try {
+      replace_path(t, with_legs(t.fit.path, routes[i].inlet, routes[i].outlet), tube_options);
+    } catch (const InputError& e) {
+      throw DesignError("channel " + c.id + ": legs: " + e.what());
+    }
+    int n = 0;
+    for (const LegClash& k : clashes) n += k.channel == c.id;
+    t.checks.push_back({"leg_clashes", static_cast<double>(n), 0, "<=", n == 0});
+    for (const LegClash& k : clashes) {
+      if (k.channel != c.id) continue;
+      TubeCheck check{"leg_clearance", k.distance_mm, k.limit_mm, ">=", false, true, k.at};
+      check.to = k.what + " (" + k.end + " leg)";
+      t.checks.push_back(check);
+    }
     write_file(out.file("tube_" + c.id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
     write_file(out.file("tube_" + c.id + "_lra.csv"), tube_lra_csv(t.fit.lra));
     write_file(out.file("tube_" + c.id + "_machine.csv"), tube_machine_csv(t.machine));
@@ -379,7 +436,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
       {"read_part", ms(t0, t1)}, {"tubes", ms(t2, t_tubes)}, {"write", ms(t_tubes, t3)}};
   write_file(
       out.file("report.json"),
-      part_report(job.echo, part.source, part.mesh, d, tubes, tube_options, extra).dump(2) + "\n");
+      part_report(job.echo, part.source, part.mesh, d, tubes, tube_options, routes, extra).dump(2) +
+          "\n");
   out.commit();
   progress.say("wrote " + job.out_dir);
 

@@ -175,6 +175,7 @@ void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::
                         {"compare", c.compare}, {"pass", c.pass},        {"channel", channel}};
     if (c.has_at) j["at"] = {c.at.x(), c.at.y(), c.at.z()};
     if (c.bend > 0) j["bend"] = c.bend;
+    if (!c.to.empty()) j["to"] = c.to;
     checks.push_back(j);
   }
 }
@@ -182,6 +183,7 @@ void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
                            const Mesh& part, const PartDesign& d,
                            const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,
+                           const std::vector<ChannelRoute>& routes,
                            const std::map<std::string, double>& extra_timing_ms) {
   using nlohmann::json;
   json r;
@@ -265,6 +267,16 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
   }
   for (size_t i = 0; i < channels.size() && i < tubes.size(); ++i) {
     channels[i]["tube"] = tube_block(tubes[i], tube_options);
+    if (i < routes.size()) {
+      auto leg = [](const Leg& l) {
+        return json{{"exit", {num(l.exit.x()), num(l.exit.y()), num(l.exit.z())}},
+                    {"face", l.face},
+                    {"turn_deg", num(l.turn_deg)},
+                    {"length_mm", num(l.length_mm)},
+                    {"in_block", l.in_block}};
+      };
+      channels[i]["legs"] = {{"inlet", leg(routes[i].inlet)}, {"outlet", leg(routes[i].outlet)}};
+    }
     append_tube_checks(checks, tubes[i], channels[i]["id"].get<std::string>());
   }
   r["surfaces"] = surfaces;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bending/legs.h"
 #include "bending/tube_design.h"
 #include "core/mesh_io.h"
 #include "core/part_pipeline.h"
@@ -29,6 +30,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
                            const Mesh& part, const PartDesign& design,
                            const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,
+                           const std::vector<ChannelRoute>& routes,
                            const std::map<std::string, double>& extra_timing_ms);
 
 /// The `tube` block of a channel and its checks, as `run` and `bend` write them.

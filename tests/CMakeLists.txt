@@ -30,7 +30,7 @@ if(SPIRALCOOL_BENCHMARKS)
 endif()
 
 add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp
-  bending/rotary_fit_test.cpp)
+  bending/rotary_fit_test.cpp bending/legs_test.cpp)
 target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
 target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,105 @@
+#include "bending/legs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bending/tube_path.h"
+
+using namespace spiralcool;
+
+namespace {
+LegOptions block_options() {
+  LegOptions o;
+  o.radius_mm = 40;
+  o.block = {-100, -100, -50, 100, 100, 100};
+  o.stub_mm = 20;
+  return o;
+}
+}  // namespace
+
+// Out of a horizontal end up to the back face: one 90° arc of the leg's radius whose straights
+// cross 40 mm on, then straight through the face at z = 100 and 20 mm beyond.
+TEST(Legs, AQuarterTurnUpToTheBackFace) {
+  const Leg leg = leg_out(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1), block_options());
+  ASSERT_EQ(leg.path.points.size(), 3u);
+  EXPECT_LT((leg.path.points[1] - Vec3(40, 0, 0)).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(leg.path.clr[1], 40.0);
+  EXPECT_LT((leg.path.points[2] - Vec3(40, 0, 120)).norm(), 1e-9);
+  EXPECT_LT((leg.exit - Vec3(40, 0, 100)).norm(), 1e-6);
+  EXPECT_EQ(leg.face, "+z");
+  EXPECT_NEAR(leg.turn_deg, 90.0, 1e-9);
+  // Arc length 40·π/2, then 60 mm up to the face.
+  EXPECT_NEAR(leg.length_mm, 20 * M_PI + 60, 0.05);
+  for (const Vec3& p : leg.points) EXPECT_GE(p.z(), -1e-9);
+}
+
+// A two-turn leg (first away from the part, a straight, then to the exit) and a reversal, which
+// has no crossing point and is made of two halves: both rebuild from their LRA tables.
+TEST(Legs, TwoTurnsAndAReversalAreExactXyzr) {
+  const LegOptions o = block_options();
+  const Leg two = leg_out(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1), o, Vec3(0, 1, 0), 10);
+  ASSERT_EQ(two.path.bends(), 2u);
+  const LraTable lra = lra_from_path(two.path);
+  EXPECT_NEAR(lra.rows[0].a, 90.0, 1e-9);
+  EXPECT_NEAR(lra.rows[1].l, 10.0, 1e-9);  // the straight between the turns
+  EXPECT_NEAR(lra.rows[1].a, 90.0, 1e-9);
+  EXPECT_LT(rigid_residual(two.path.points, path_from_lra(lra).points), 1e-9);
+  const Leg back = leg_out(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), o);
+  ASSERT_EQ(back.path.bends(), 2u);
+  EXPECT_NEAR(back.turn_deg, 180.0, 1e-9);
+  EXPECT_LT(rigid_residual(back.path.points, path_from_lra(lra_from_path(back.path)).points), 1e-9);
+}
+
+// Spliced onto a fitted tube whose first and last straights they continue, the legs give one
+// tube: its LRA table exists (no overlapping tangents), starts and ends at the legs' tips, and
+// the straights through the old end points are straight.
+TEST(Legs, LegsSpliceOntoTheTubeWithoutAKink) {
+  TubePath tube;
+  tube.points = {{0, 0, 0}, {60, 0, 0}, {60, 60, 0}};
+  tube.clr = {0, 40, 0};
+  LegOptions o = block_options();
+  o.block = {-200, -200, -50, 200, 200, 100};
+  const Leg in =
+      leg_out(tube.points[0], (tube.points[0] - tube.points[1]).normalized(), Vec3(0, 0, 1), o);
+  const Leg out =
+      leg_out(tube.points[2], (tube.points[2] - tube.points[1]).normalized(), Vec3(0, 0, 1), o);
+  const TubePath whole = with_legs(tube, in, out);
+  EXPECT_EQ(whole.bends(), 3u);
+  const LraTable lra = lra_from_path(whole);
+  EXPECT_EQ(whole.points.front(), in.path.points.back());
+  EXPECT_EQ(whole.points.back(), out.path.points.back());
+  for (size_t i = 1; i + 1 < lra.rows.size(); ++i) EXPECT_GE(lra.rows[i].l, 0.0);
+  // The inlet leg's vertex, the tube's start and its first bend are collinear.
+  const Vec3 a = whole.points[1], b = tube.points[0], c = whole.points[2];
+  EXPECT_LT((b - a).cross(c - b).norm() / ((b - a).norm() * (c - b).norm()), 1e-12);
+  EXPECT_NEAR(
+      lra.cut_length_mm,
+      in.length_mm + o.stub_mm + out.length_mm + o.stub_mm + (lra_from_path(tube).cut_length_mm),
+      0.01);  // the legs' lengths are measured on their 1 mm samples
+}
+
+// Routing picks a way out that keeps clear; where none does, the clash is reported with the
+// channel it comes too near, how near, and where.
+TEST(Legs, ClashesWithAnotherChannelAreReportedWithTheirPlace) {
+  LegOptions o = block_options();
+  RouteInput a{"1", {{0, 0, 0}, {-80, 0, 0}}, {}, {}, {Vec3(0, 0, 1)}, {Vec3(0, 0, 1)}};
+  // Channel 2 runs right above where channel 1's inlet leg must rise.
+  RouteInput b{
+      "2", {{-60, -50, 30}, {40, -50, 30}, {40, 50, 30}}, {}, {}, {Vec3(0, 0, 1)}, {Vec3(0, 0, 1)}};
+  LegObstacles ob;
+  ob.axes = {a.axis, b.axis};
+  const auto routes = route_legs({a, b}, o, ob);
+  const auto clashes = leg_clashes(routes, ob);
+  bool found = false;
+  for (const LegClash& k : clashes) {
+    EXPECT_LT(k.distance_mm, k.limit_mm);
+    EXPECT_EQ(k.limit_mm, 15.0);
+    if (k.channel == "1" && k.what == "channel 2") found = true;
+  }
+  EXPECT_TRUE(found);
+  // Alone, channel 1's legs keep clear of everything.
+  LegObstacles alone;
+  alone.axes = {a.axis};
+  EXPECT_TRUE(leg_clashes(route_legs({a}, o, alone), alone).empty());
+}
