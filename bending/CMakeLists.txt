@@ -7,6 +7,8 @@ add_library(spiralcool_bending STATIC
   rotary_fit.cpp
   legs.h
   legs.cpp
+  channel_tubes.h
+  channel_tubes.cpp
   machine_table.h
   machine_table.cpp
   tube_design.h

@@ -244,8 +244,10 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
                                      const LegObstacles& ob, double via_mm) {
   std::unique_ptr<ClosestPointQuery> on_part;
   if (ob.part && ob.part->n_faces() > 0) on_part = std::make_unique<ClosestPointQuery>(*ob.part);
-  std::vector<std::string> names;
-  for (const RouteInput& c : channels) names.push_back(c.id);
+  std::vector<std::string> names = ob.names;
+  if (names.empty())
+    for (const RouteInput& c : channels) names.push_back(c.id);
+  if (names.size() < ob.axes.size()) names.resize(ob.axes.size(), "?");
   std::vector<ChannelRoute> out;
   for (size_t ci = 0; ci < channels.size(); ++ci) {
     const RouteInput& c = channels[ci];
@@ -285,7 +287,8 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
           const double run = via_mm + (variant > 0 && variant % 2 == 0 ? o.radius_mm : 0.0);
           const Leg leg = leg_out(end, heading, dir, o, vias[via], run);
           std::vector<LegClash> found;
-          clashes_of(leg, ci, outlet, ob, on_part.get(), c.id, nullptr, names, found, false);
+          const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;
+          clashes_of(leg, own, outlet, ob, on_part.get(), c.id, nullptr, names, found, false);
           double margin = leg.in_block ? 0.0 : -1e9;
           for (const LegClash& k : found) margin = std::min(margin, k.distance_mm - k.limit_mm);
           clear = margin >= 0;

@@ -41,6 +41,7 @@ struct Leg {
 struct ChannelRoute {
   std::string id;
   Leg inlet, outlet;
+  double trimmed_inlet_mm = 0, trimmed_outlet_mm = 0;  ///< axis dropped at each end for the legs
   std::vector<Vec3> path;  ///< inlet leg (from the block face in), the axis, the outlet leg
 };
 
@@ -52,6 +53,7 @@ struct RouteInput {
   std::vector<Vec3> axis;
   Vec3 inlet_heading = Vec3::Zero(), outlet_heading = Vec3::Zero();
   std::vector<Vec3> inlet_directions = {Vec3::UnitZ()}, outlet_directions = {Vec3::UnitZ()};
+  int own_axis = -1;  ///< which of the obstacles' axes is its own; −1: its place in the list
 };
 
 /// The leg from `end`, heading `heading` (unit, away from the axis), towards `direction` (unit):
@@ -77,6 +79,7 @@ struct LegClearanceOptions {
 /// What legs must keep clear of, besides each other.
 struct LegObstacles {
   std::vector<std::vector<Vec3>> axes;  ///< every channel's axis, in the order of the channels
+  std::vector<std::string> names;       ///< their channel ids (empty: the routed channels' ids)
   const Mesh* part = nullptr;
   std::vector<KeepOut> zones;
   LegClearanceOptions clearance;

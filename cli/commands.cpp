@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bending/channel_tubes.h"
 #include "bending/legs.h"
 #include "bending/tube_design.h"
 #include "cli/job_file.h"
@@ -358,73 +359,50 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   // The bending stage: every channel's legs out of the block, its tube and its tables.
   const TubeOptions tube_options = tube_options_of(job);
   const Vec3 draw = o.halves.draw.normalized();
-  // First each axis' tube, so that the legs leave along its first and last straights.
-  std::vector<TubeDesign> tubes;
-  for (const auto& c : d.channels) {
-    try {
-      tubes.push_back(design_tube(c.points, tube_options));
-    } catch (const InputError& e) {
-      throw DesignError("channel " + c.id + ": " + e.what());
-    }
-  }
-  std::vector<RouteInput> to_route;
-  for (size_t i = 0; i < d.channels.size(); ++i) {
-    const ChannelAxis& c = d.channels[i];
-    const Vec3 back = d.channel_surface[i].rfind("cavity", 0) == 0 ? draw : Vec3(-draw);
-    const auto& tp = tubes[i].fit.path.points;
-    RouteInput in{c.id,
-                  c.points,
-                  (tp[0] - tp[1]).normalized(),
-                  (tp[tp.size() - 1] - tp[tp.size() - 2]).normalized(),
-                  {},
-                  {}};
-    // Out of the back face along ±draw, else the nearest side; a Fermat channel, both of whose
-    // ends sit on its region's boundary, the other way round.
-    const bool fermat = o.surface.pattern == Pattern::kFermat;
-    for (int e = 0; e < 2; ++e) {
-      const Vec3 side = nearest_side_face(e ? c.points.back() : c.points.front(), d.block, draw);
-      (e ? in.outlet_directions : in.inlet_directions) =
-          fermat ? std::vector<Vec3>{side, back} : std::vector<Vec3>{back, side};
-    }
-    to_route.push_back(std::move(in));
-  }
-  LegOptions legs;
-  legs.block = d.block;
-  // A die's radius exactly on a rotary-draw bender; a little above the minimum on a free-form one,
-  // so the fitted arcs keep above it.
-  legs.radius_mm = job.bender_process == "rotary-draw" ? bend_radius : 1.1 * bend_radius;
-  LegObstacles obstacles;
-  for (const auto& c : d.channels) obstacles.axes.push_back(c.points);
-  obstacles.part = &part.mesh;
-  obstacles.zones = o.keep_outs;
-  obstacles.clearance.tube_od_mm = job.tube_od_mm;
-  obstacles.clearance.min_tube_gap_mm = job.min_tube_gap_mm;
-  obstacles.clearance.min_steel_mm = job.min_steel_mm;
+  std::vector<ChannelTubeInput> to_bend;
+  for (size_t i = 0; i < d.channels.size(); ++i)
+    to_bend.push_back({d.channels[i].id, d.channels[i].points,
+                       d.channel_surface[i].rfind("cavity", 0) == 0 ? draw : Vec3(-draw),
+                       o.surface.pattern == Pattern::kFermat});
+  ChannelTubesOptions bo;
+  bo.tube = tube_options;
+  bo.legs.block = d.block;
+  // Legs are exact arcs, not fitted: the bender's own radius (the smallest die on rotary-draw).
+  bo.legs.radius_mm = bend_radius;
   // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
-  // free-form one a short straight, so that the fit does not fold the two arcs into one tighter.
-  const double via_mm = job.bender_process == "rotary-draw" ? job.clamp() : 0.25 * legs.radius_mm;
-  const std::vector<ChannelRoute> routes = route_legs(to_route, legs, obstacles, via_mm);
-  const std::vector<LegClash> clashes = leg_clashes(routes, obstacles);
-  for (size_t i = 0; i < d.channels.size(); ++i) {
-    const ChannelAxis& c = d.channels[i];
-    TubeDesign& t = tubes[i];
-    try {
-      replace_path(t, with_legs(t.fit.path, routes[i].inlet, routes[i].outlet), tube_options);
-    } catch (const InputError& e) {
-      throw DesignError("channel " + c.id + ": legs: " + e.what());
+  // free-form one a short straight.
+  bo.via_mm = job.bender_process == "rotary-draw" ? job.clamp() : 0.25 * bend_radius;
+  bo.draw = draw;
+  bo.part = &part.mesh;
+  bo.zones = o.keep_outs;
+  bo.clearance.tube_od_mm = job.tube_od_mm;
+  bo.clearance.min_tube_gap_mm = job.min_tube_gap_mm;
+  bo.clearance.min_steel_mm = job.min_steel_mm;
+  std::vector<ChannelTube> bent;
+  try {
+    bent = design_channel_tubes(to_bend, bo);
+  } catch (const InputError& e) {
+    throw DesignError(e.what());
+  }
+  std::vector<TubeDesign> tubes;
+  std::vector<ChannelRoute> routes;
+  for (size_t i = 0; i < bent.size(); ++i) {
+    // The axis as the tube follows it (an end shortened where its leg could not keep clear).
+    ChannelAxis& c = d.channels[i];
+    if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
+      c.points = bent[i].axis;
+      c.length_mm = 0;
+      for (size_t k = 1; k < c.points.size(); ++k)
+        c.length_mm += (c.points[k] - c.points[k - 1]).norm();
     }
-    int n = 0;
-    for (const LegClash& k : clashes) n += k.channel == c.id;
-    t.checks.push_back({"leg_clashes", static_cast<double>(n), 0, "<=", n == 0});
-    for (const LegClash& k : clashes) {
-      if (k.channel != c.id) continue;
-      TubeCheck check{"leg_clearance", k.distance_mm, k.limit_mm, ">=", false, true, k.at};
-      check.to = k.what + " (" + k.end + " leg)";
-      t.checks.push_back(check);
-    }
+    const TubeDesign& t = bent[i].tube;
     write_file(out.file("tube_" + c.id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
     write_file(out.file("tube_" + c.id + "_lra.csv"), tube_lra_csv(t.fit.lra));
     write_file(out.file("tube_" + c.id + "_machine.csv"), tube_machine_csv(t.machine));
+    tubes.push_back(t);
+    routes.push_back(bent[i].route);
+    routes.back().trimmed_inlet_mm = bent[i].trimmed_inlet_mm;
+    routes.back().trimmed_outlet_mm = bent[i].trimmed_outlet_mm;
   }
   const auto t_tubes = std::chrono::steady_clock::now();
   write_file(out.file("working_surfaces.ply"), working_surfaces_ply(ply));

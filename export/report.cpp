@@ -276,6 +276,8 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
                     {"in_block", l.in_block}};
       };
       channels[i]["legs"] = {{"inlet", leg(routes[i].inlet)}, {"outlet", leg(routes[i].outlet)}};
+      channels[i]["legs"]["inlet"]["axis_dropped_mm"] = num(routes[i].trimmed_inlet_mm);
+      channels[i]["legs"]["outlet"]["axis_dropped_mm"] = num(routes[i].trimmed_outlet_mm);
     }
     append_tube_checks(checks, tubes[i], channels[i]["id"].get<std::string>());
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "bending/channel_tubes.h"
 #include "bending/tube_path.h"
 
 using namespace spiralcool;
@@ -102,4 +103,38 @@ TEST(Legs, ClashesWithAnotherChannelAreReportedWithTheirPlace) {
   LegObstacles alone;
   alone.axes = {a.axis};
   EXPECT_TRUE(leg_clashes(route_legs({a}, o, alone), alone).empty());
+}
+
+// A leg that cannot keep clear of another channel at first shortens its own axis a tube spacing
+// (15 mm) at a time until it can: here channel 2 crosses 20 mm in front of channel 1's inlet,
+// where every way out comes within 15 mm of it; shortened, the leg passes it 15 mm or more away.
+TEST(Legs, AnEndIsShortenedUntilItsLegKeepsClear) {
+  auto line = [](Vec3 a, Vec3 b) {
+    std::vector<Vec3> p;
+    for (int i = 0; i <= 100; ++i) p.push_back(a + (b - a) * (i / 100.0));
+    return p;
+  };
+  ChannelTubesOptions o;
+  o.legs = block_options();
+  o.legs.radius_mm = 36;
+  o.legs.block = {-200, -200, -50, 400, 200, 100};
+  const std::vector<ChannelTubeInput> in = {
+      {"1", line({0, 0, 0}, {300, 0, 0}), Vec3::UnitZ(), false},
+      {"2", line({-20, -30, 0}, {-20, 30, 0}), Vec3::UnitZ(), false}};
+  const auto tubes = design_channel_tubes(in, o);
+  ASSERT_EQ(tubes.size(), 2u);
+  const double cut = tubes[0].trimmed_inlet_mm;
+  EXPECT_TRUE(cut == 15.0 || cut == 30.0 || cut == 45.0) << cut;
+  EXPECT_DOUBLE_EQ(tubes[0].trimmed_outlet_mm, 0.0);
+  EXPECT_NEAR(tubes[0].axis.front().x(), cut, 3.0);
+  double nearest = 1e300;  // independently: the inlet leg to channel 2's axis
+  for (const Vec3& p : tubes[0].route.inlet.points)
+    for (const Vec3& q : in[1].axis) nearest = std::min(nearest, (p - q).norm());
+  EXPECT_GE(nearest, 15.0 - 0.3);  // sampled 0.6 mm apart
+  EXPECT_DOUBLE_EQ(tubes[1].trimmed_inlet_mm + tubes[1].trimmed_outlet_mm, 0.0);
+  for (const auto& t : tubes) {
+    EXPECT_TRUE(t.tube.pass()) << t.route.id;
+    for (const auto& c : t.tube.checks)
+      if (c.name == "leg_clashes") EXPECT_EQ(c.value, 0.0) << t.route.id;
+  }
 }

@@ -406,19 +406,11 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  // Every check passes but two known ones (docs/bending.md): coverage, which the bender's smallest
-  // radius (3 × OD) costs at the crowns, and the core's legs, which pass 14–15 mm from its own
-  // turns where 15 are asked. The tubes — legs included — are within the freeform bender's
-  // limits: radius, straights, tolerance.
-  for (const auto& c : report["checks"]) {
-    const std::string name = c["name"];
-    if (name == "leg_clearance") {  // where it fails, it says where and to what
-      EXPECT_TRUE(c.contains("at") && c.contains("to")) << c.dump();
-      EXPECT_LT(c["value"].get<double>(), c["limit"].get<double>());
-    }
-    if (name != "coverage" && name != "leg_clashes" && name != "leg_clearance")
-      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
-  }
+  // Every check passes but coverage, which the bender's smallest radius (3 × OD) costs at the
+  // crowns (docs/bending.md). The tubes — legs included — are within the freeform bender's limits
+  // (radius, straights, tolerance), and their legs keep clear of every tube and the part.
+  for (const auto& c : report["checks"])
+    if (c["name"] != "coverage") EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   const auto block = report["mold_halves"]["block"];
   for (const auto& c : report["channels"]) {
     EXPECT_GE(c["tube"]["min_clr_mm"].get<double>(), 36.0) << c["id"];

@@ -1,0 +1,124 @@
+#include "bending/channel_tubes.h"
+
+#include <array>
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace spiralcool {
+
+namespace {
+
+/// The axis without `inlet_mm` of its length at the inlet and `outlet_mm` at the outlet.
+std::vector<Vec3> trimmed(const std::vector<Vec3>& axis, double inlet_mm, double outlet_mm) {
+  std::vector<double> s(axis.size(), 0.0);
+  for (size_t i = 1; i < axis.size(); ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  std::vector<Vec3> out;
+  for (size_t i = 0; i < axis.size(); ++i)
+    if (s[i] >= inlet_mm && s[i] <= s.back() - outlet_mm) out.push_back(axis[i]);
+  return out.size() >= 2 ? out : axis;
+}
+
+RouteInput route_input(const ChannelTubeInput& c, const std::vector<Vec3>& axis,
+                       const TubePath& fitted, const ChannelTubesOptions& o) {
+  const auto& p = fitted.points;
+  RouteInput in{
+      c.id, axis, (p[0] - p[1]).normalized(), (p[p.size() - 1] - p[p.size() - 2]).normalized(),
+      {},   {}};
+  for (int e = 0; e < 2; ++e) {
+    const Vec3 side = nearest_side_face(e ? axis.back() : axis.front(), o.legs.block, o.draw);
+    (e ? in.outlet_directions : in.inlet_directions) =
+        c.ends_on_boundary ? std::vector<Vec3>{side, c.back} : std::vector<Vec3>{c.back, side};
+  }
+  return in;
+}
+
+TubeDesign fitted(const ChannelTubeInput& c, const std::vector<Vec3>& axis, const TubeOptions& o) {
+  try {
+    return design_tube(axis, o);
+  } catch (const InputError& e) {
+    throw InputError("channel " + c.id + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput>& channels,
+                                              const ChannelTubesOptions& o) {
+  LegObstacles ob;
+  ob.part = o.part;
+  ob.zones = o.zones;
+  ob.clearance = o.clearance;
+  for (const auto& c : channels) {
+    ob.axes.push_back(c.axis);
+    ob.names.push_back(c.id);
+  }
+  const double spacing = o.clearance.tube_od_mm + o.clearance.min_tube_gap_mm;
+  std::vector<ChannelTube> out;
+  for (size_t i = 0; i < channels.size(); ++i) {
+    const ChannelTubeInput& c = channels[i];
+    ChannelTube t;
+    t.axis = c.axis;
+    t.tube = fitted(c, c.axis, o.tube);
+    // Legs for this channel alone against every axis, the part and the zones; an end whose leg
+    // clashes is shortened and the axis fitted again, until clear or out of tries.
+    auto route = [&](const std::vector<Vec3>& axis, const TubeDesign& tube) {
+      LegObstacles own = ob;
+      own.axes[i] = axis;
+      RouteInput in = route_input(c, axis, tube.fit.path, o);
+      in.own_axis = static_cast<int>(i);
+      std::vector<ChannelRoute> r = route_legs({in}, o.legs, own, o.via_mm);
+      // Clashes of this channel's legs: leg_clashes() over a set where the others have no legs.
+      std::vector<ChannelRoute> all(channels.size());
+      for (size_t j = 0; j < channels.size(); ++j) all[j].id = channels[j].id;
+      all[i] = r[0];
+      bool clash[2] = {false, false};
+      for (const LegClash& k : leg_clashes(all, own))
+        if (k.channel == c.id) clash[k.end == "outlet"] = true;
+      return std::make_pair(r[0], std::array<bool, 2>{clash[0], clash[1]});
+    };
+    auto [r, clash] = route(t.axis, t.tube);
+    t.route = r;
+    for (int k = 1; k <= o.max_trims && (clash[0] || clash[1]); ++k) {
+      const double in_mm = clash[0] ? k * spacing : t.trimmed_inlet_mm;
+      const double out_mm = clash[1] ? k * spacing : t.trimmed_outlet_mm;
+      const std::vector<Vec3> axis = trimmed(c.axis, in_mm, out_mm);
+      TubeDesign tube = fitted(c, axis, o.tube);
+      auto [r2, clash2] = route(axis, tube);
+      if (!tube.pass()) continue;  // shortening must not cost the tube its own checks
+      t.axis = axis;
+      t.tube = std::move(tube);
+      t.route = r2;
+      t.trimmed_inlet_mm = in_mm;
+      t.trimmed_outlet_mm = out_mm;
+      clash = clash2;
+    }
+    out.push_back(std::move(t));
+  }
+  // The final legs against each other too, and the checks.
+  std::vector<ChannelRoute> routes;
+  for (size_t i = 0; i < out.size(); ++i) {
+    routes.push_back(out[i].route);
+    ob.axes[i] = out[i].axis;
+  }
+  const std::vector<LegClash> clashes = leg_clashes(routes, ob);
+  for (ChannelTube& t : out) {
+    try {
+      replace_path(t.tube, with_legs(t.tube.fit.path, t.route.inlet, t.route.outlet), o.tube);
+    } catch (const InputError& e) {
+      throw InputError("channel " + t.route.id + ": legs: " + e.what());
+    }
+    int n = 0;
+    for (const LegClash& k : clashes) n += k.channel == t.route.id;
+    t.tube.checks.push_back({"leg_clashes", static_cast<double>(n), 0, "<=", n == 0});
+    for (const LegClash& k : clashes) {
+      if (k.channel != t.route.id) continue;
+      TubeCheck check{"leg_clearance", k.distance_mm, k.limit_mm, ">=", false, true, k.at};
+      check.to = k.what + " (" + k.end + " leg)";
+      t.tube.checks.push_back(check);
+    }
+  }
+  return out;
+}
+
+}  // namespace spiralcool
