@@ -7,18 +7,12 @@
 #include <map>
 #include <tuple>
 
+#include "core/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {
 
 namespace {
-
-double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 /// Douglas–Peucker: indices of the vertices kept so that every dropped point lies within tol of the
 /// chord that replaces it.
@@ -32,7 +26,7 @@ std::vector<size_t> simplify(const std::vector<Vec3>& p, double tol) {
     double worst = 0;
     size_t at = a;
     for (size_t i = a + 1; i < b; ++i) {
-      const double d = segment_distance(p[i], p[a], p[b]);
+      const double d = point_segment_distance(p[i], p[a], p[b]);
       if (d > worst) {
         worst = d;
         at = i;
@@ -106,7 +100,8 @@ class SegmentGrid {
         for (int dz = -1; dz <= 1; ++dz) {
           auto it = cells_.find({std::get<0>(k) + dx, std::get<1>(k) + dy, std::get<2>(k) + dz});
           if (it == cells_.end()) continue;
-          for (size_t i : it->second) best = std::min(best, segment_distance(q, p_[i], p_[i + 1]));
+          for (size_t i : it->second)
+            best = std::min(best, point_segment_distance(q, p_[i], p_[i + 1]));
         }
     return std::min(best, cell_);
   }
@@ -174,17 +169,6 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr)
     t[i] = circum * std::tan(0.5 * a);
   }
   return fillet_lengths(v, std::move(t), min_straight, min_clr);
-}
-
-/// Drops vertices where the axis runs straight on (no bend to make).
-std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v) {
-  std::vector<Vec3> out = {v.front()};
-  for (size_t i = 1; i + 1 < v.size(); ++i) {
-    const Vec3 u0 = (v[i] - out.back()).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    if (u0.cross(u1).norm() > 1e-9) out.push_back(v[i]);
-  }
-  out.push_back(v.back());
-  return out;
 }
 
 /// A polyline by arc length, for points and tangents anywhere along it.
@@ -262,7 +246,7 @@ double interval_deviation(const std::vector<Vec3>& axis, size_t i0, size_t i1, c
   for (size_t i = i0; i <= i1 && i < axis.size(); ++i) {
     double best = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k + 1 < line.size(); ++k)
-      best = std::min(best, segment_distance(axis[i], line[k], line[k + 1]));
+      best = std::min(best, point_segment_distance(axis[i], line[k], line[k + 1]));
     worst = std::max(worst, best);
   }
   return worst;
@@ -321,6 +305,16 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
 }
 
 }  // namespace
+
+std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v) {
+  std::vector<Vec3> out = {v.front()};
+  for (size_t i = 1; i + 1 < v.size(); ++i) {
+    const Vec3 u0 = (v[i] - out.back()).normalized(), u1 = (v[i + 1] - v[i]).normalized();
+    if (u0.cross(u1).norm() > 1e-9) out.push_back(v[i]);
+  }
+  out.push_back(v.back());
+  return out;
+}
 
 ArcSpline arc_spline(const std::vector<Vec3>& smooth, double max_spacing, double within,
                      double min_clr) {

@@ -54,6 +54,9 @@ std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_
 TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
                     double setting);
 
+/// The polyline without the vertices where it runs straight on (they make no bend).
+std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v);
+
 /// A G1 arc spline: bend vertices (ends first and last) and each vertex's tangent length.
 struct ArcSpline {
   std::vector<Vec3> vertices;

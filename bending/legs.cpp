@@ -72,13 +72,6 @@ Vec3 curving_towards(const std::vector<Vec3>& axis, double length) {
   return bend.norm() > 1e-9 ? Vec3(bend.normalized()) : Vec3::Zero();
 }
 
-double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 }  // namespace
 
 Leg leg_out(const Vec3& end, const Vec3& heading, const Vec3& direction, const LegOptions& o,
@@ -202,7 +195,7 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
         if (cj == own &&
             std::min(std::abs(s[i] - root), std::abs(s[i + 1] - root)) < 2.0 * tube_limit)
           continue;
-        const double d = segment_distance(p, axis[i], axis[i + 1]);
+        const double d = point_segment_distance(p, axis[i], axis[i + 1]);
         if (d < worst) worst = d, at = p;
       }
     if (other_legs) {
@@ -211,7 +204,7 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
         const Leg& other = f == 0 ? (*other_legs)[cj].inlet : (*other_legs)[cj].outlet;
         for (const Vec3& p : leg.points)
           for (size_t i = 0; i + 1 < other.points.size(); ++i) {
-            const double d = segment_distance(p, other.points[i], other.points[i + 1]);
+            const double d = point_segment_distance(p, other.points[i], other.points[i + 1]);
             if (d < worst) worst = d, at = p;
           }
       }

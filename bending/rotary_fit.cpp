@@ -4,18 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {
 
 namespace {
-
-double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 /// Indices of the vertices: from each, the farthest point whose chord keeps every point between
 /// within `within` (Imai–Iri's greedy: not proven minimal, but within a bend or two of it on
@@ -28,7 +22,7 @@ std::vector<size_t> greedy_chords(const std::vector<Vec3>& p, double within) {
     while (j + 1 < p.size()) {
       bool ok = true;
       for (size_t k = i + 1; k <= j && ok; ++k)
-        ok = segment_distance(p[k], p[i], p[j + 1]) <= within;
+        ok = point_segment_distance(p[k], p[i], p[j + 1]) <= within;
       if (!ok) break;
       ++j;
     }
@@ -64,13 +58,7 @@ TubePath filleted_at(std::vector<Vec3> v, double r) {
       break;
     }
   }
-  // Vertices where the polyline runs straight on make no bend.
-  std::vector<Vec3> kept = {v.front()};
-  for (size_t i = 1; i + 1 < v.size(); ++i) {
-    const Vec3 u0 = (v[i] - kept.back()).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    if (u0.cross(u1).norm() > 1e-9) kept.push_back(v[i]);
-  }
-  kept.push_back(v.back());
+  const std::vector<Vec3> kept = without_straight_vertices(v);
   TubePath p;
   p.points = kept;
   p.clr.assign(kept.size(), 0.0);
@@ -134,13 +122,13 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
       for (size_t i = i0; i <= i1 && worst <= tolerance; ++i) {
         double best = 1e300;
         for (size_t j = 0; j + 1 < local.size(); ++j)
-          best = std::min(best, segment_distance(axis[i], local[j], local[j + 1]));
+          best = std::min(best, point_segment_distance(axis[i], local[j], local[j + 1]));
         worst = std::max(worst, best);
       }
       for (size_t j = 0; j < local.size() && worst <= tolerance; ++j) {
         double best = 1e300;
         for (size_t i = i0; i < i1; ++i)
-          best = std::min(best, segment_distance(local[j], axis[i], axis[i + 1]));
+          best = std::min(best, point_segment_distance(local[j], axis[i], axis[i + 1]));
         worst = std::max(worst, best);
       }
       merge = i1 > i0 && worst <= tolerance;

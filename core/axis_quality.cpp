@@ -277,4 +277,11 @@ std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& 
   return out;
 }
 
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 }  // namespace spiralcool

@@ -51,6 +51,9 @@ struct CoverageResult {
 CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
                         const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& options);
 
+/// Distance (mm) from p to the segment ab (to a when a = b).
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
+
 /// The point of triangle abc closest to p.
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

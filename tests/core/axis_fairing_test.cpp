@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/axis_quality.h"
 #include "core/shapes.h"
 
 using namespace spiralcool;
@@ -22,11 +23,8 @@ std::vector<Vec3> polyline(const std::vector<Vec3>& corners, double step) {
 
 double distance_to(const std::vector<Vec3>& line, const Vec3& q) {
   double best = 1e300;
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec3 ab = line[i + 1] - line[i];
-    const double t = std::clamp((q - line[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (line[i] + t * ab - q).norm());
-  }
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    best = std::min(best, point_segment_distance(q, line[i], line[i + 1]));
   return best;
 }
 
