@@ -85,7 +85,9 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       const std::vector<Vec3> axis = trimmed(c.axis, in_mm, out_mm);
       TubeDesign tube = fitted(c, axis, o.tube);
       auto [r2, clash2] = route(axis, tube);
-      if (!tube.pass()) continue;  // shortening must not cost the tube its own checks
+      // Shortening must not cost the tube its own checks (a rotary-draw spiral that fails them
+      // anyway may still be shortened for its legs).
+      if (!tube.pass() && t.tube.pass()) continue;
       t.axis = axis;
       t.tube = std::move(tube);
       t.route = r2;
