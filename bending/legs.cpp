@@ -178,6 +178,8 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
   const LegClearanceOptions& o = ob.clearance;
   const double tube_limit = o.tube_od_mm + o.min_tube_gap_mm;
   const char* end = outlet ? "outlet" : "inlet";
+  Eigen::AlignedBox3d leg_box;
+  for (const Vec3& p : leg.points) leg_box.extend(p);
   auto report = [&](const std::string& what, const Vec3& at, double d, double limit) {
     if (d < limit - 1e-9) out.push_back({channel, end, what, at, d, limit});
     return first_only && !out.empty();
@@ -189,15 +191,26 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
     const double root = outlet ? s.back() : 0.0;
     double worst = std::numeric_limits<double>::infinity();
     Vec3 at = Vec3::Zero();
-    for (const Vec3& p : leg.points)
-      for (size_t i = 0; i + 1 < axis.size(); ++i) {
-        // Near the root the axis is the tube the leg continues, not an obstacle.
-        if (cj == own &&
-            std::min(std::abs(s[i] - root), std::abs(s[i + 1] - root)) < 2.0 * tube_limit)
-          continue;
-        const double d = point_segment_distance(p, axis[i], axis[i + 1]);
-        if (d < worst) worst = d, at = p;
+    // Only distances below the limit matter: runs of the axis whose box stays that far from the
+    // leg's box are skipped whole (the legs are short, the axes long).
+    constexpr size_t kRun = 32;
+    for (size_t r0 = 0; r0 + 1 < axis.size(); r0 += kRun) {
+      const size_t r1 = std::min(axis.size() - 1, r0 + kRun);
+      Eigen::AlignedBox3d box;
+      for (size_t i = r0; i <= r1; ++i) box.extend(axis[i]);
+      if (!leg_box.isEmpty() && box.exteriorDistance(leg_box) >= tube_limit) continue;
+      for (const Vec3& p : leg.points) {
+        if (box.exteriorDistance(p) >= tube_limit) continue;
+        for (size_t i = r0; i < r1; ++i) {
+          // Near the root the axis is the tube the leg continues, not an obstacle.
+          if (cj == own &&
+              std::min(std::abs(s[i] - root), std::abs(s[i + 1] - root)) < 2.0 * tube_limit)
+            continue;
+          const double d = point_segment_distance(p, axis[i], axis[i + 1]);
+          if (d < worst) worst = d, at = p;
+        }
       }
+    }
     if (other_legs) {
       for (int f = 0; f < 2; ++f) {
         if (cj == own && f == static_cast<int>(outlet)) continue;
