@@ -116,8 +116,14 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
       merge = alpha > 0 && beta < 0 && (x - a).norm() > 1e-6 && (d - x).norm() > 1e-6;
     }
     if (merge) {
-      const std::vector<Vec3> local = bend_polyline(a, x, d, die);
-      const size_t i0 = nearest(a, lo_hint), i1 = nearest(d, i0);
+      // From where the arc before ends to where the arc after begins: those arcs cut their own
+      // corners, and the axis follows them there.
+      const double ta = k >= 2 ? die * half_tan(v[k - 2], a, x) : 0.0;
+      const double td = k + 3 < v.size() ? die * half_tan(x, d, v[k + 3]) : 0.0;
+      const Vec3 from = a + std::min(ta, 0.5 * (x - a).norm()) * u0;
+      const Vec3 to = d - std::min(td, 0.5 * (d - x).norm()) * u2;
+      const std::vector<Vec3> local = bend_polyline(from, x, to, die);
+      const size_t i0 = nearest(from, lo_hint), i1 = nearest(to, i0);
       double worst = 0;
       for (size_t i = i0; i <= i1 && worst <= tolerance; ++i) {
         double best = 1e300;

@@ -34,33 +34,26 @@ double distance_to(const std::vector<Vec3>& line, const Vec3& q) {
 }  // namespace
 
 // An axis a rotary-draw bender made — straights and arcs of the die's radius, in three planes —
-// is fitted within the tolerance on the die alone, turning through the axis' 270° in all, with its
-// three 90° bends within 4 mm of where they were made. (Not yet as itself: the spline leaves a
-// few-degree correction beside two of the die arcs, on a straight shorter than the clamp, which is
-// reported.)
-TEST(RotaryFit, ADieBentAxisIsFittedOnTheDieWithItsBendsInPlace) {
+// is fitted as itself: one bend per die arc, at the die's radius, on the original intersection
+// points, every straight above the clamp, nothing reported.
+TEST(RotaryFit, ADieBentAxisComesBackAsItself) {
   TubePath made;
   made.points = {{0, 0, 0}, {200, 0, 0}, {200, 150, 0}, {200, 150, 120}, {50, 150, 120}};
   made.clr = {0, 36, 36, 36, 0};
-  const std::vector<Vec3> axis = sample_path(made, lra_from_path(made), 0.5);
+  const LraTable made_lra = lra_from_path(made);
+  const std::vector<Vec3> axis = sample_path(made, made_lra, 0.5);
   RotaryOptions o;  // one 36 mm die, clamp 36 mm, tolerance 0.5 mm
   const TubeFit fit = fit_rotary(axis, o);
-  EXPECT_LE(fit.max_deviation_mm, 0.5);
-  double turned = 0;
-  std::vector<Vec3> big;
-  for (size_t i = 1; i <= fit.path.bends(); ++i) {
+  EXPECT_TRUE(fit.issues.empty()) << fit.issues.size() << " issues";
+  ASSERT_EQ(fit.path.bends(), 3u);
+  for (size_t i = 1; i <= 3; ++i) {
     EXPECT_DOUBLE_EQ(fit.path.clr[i], 36.0);
-    turned += fit.lra.rows[i - 1].a;
-    if (fit.lra.rows[i - 1].a > 60) big.push_back(fit.path.points[i]);
+    EXPECT_LT((fit.path.points[i] - made.points[i]).norm(), 0.05) << i;
+    EXPECT_NEAR(fit.lra.rows[i - 1].a, 90.0, 0.1) << i;
+    EXPECT_NEAR(fit.lra.rows[i - 1].l, made_lra.rows[i - 1].l, 0.1) << i;
   }
-  EXPECT_NEAR(turned, 270.0, 1.0);
-  ASSERT_EQ(big.size(), 3u);
-  for (size_t i = 0; i < 3; ++i) EXPECT_LT((big[i] - made.points[i + 1]).norm(), 4.0) << i;
-  EXPECT_LE(fit.path.bends(), 5u);
-  for (const FitIssue& issue : fit.issues) {
-    EXPECT_EQ(issue.name, "min_straight");
-    EXPECT_LT(issue.value, 36.0);
-  }
+  EXPECT_LE(fit.max_deviation_mm, 0.01);
+  for (size_t i = 1; i + 1 < fit.lra.rows.size(); ++i) EXPECT_GE(fit.lra.rows[i].l, 36.0);
 }
 
 // A spiral of turns 60 to 150 mm in radius cannot be rotary-drawn within 0.5 mm on a 36 mm die
