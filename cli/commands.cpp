@@ -310,6 +310,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
                                  ? *std::min_element(dies.begin(), dies.end())
                                  : job.min_clr();
   o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, bend_radius);
+  o.surface.min_turn_gap_mm = job.tube_od_mm + job.min_tube_gap_mm;
   o.block_margin_mm = job.block_margin_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
   auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };

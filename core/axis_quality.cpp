@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
+#include <tuple>
 
 namespace spiralcool {
 
@@ -282,6 +284,39 @@ double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
+}
+
+double min_turn_gap(const std::vector<Vec3>& axis, double separation_mm) {
+  // Points on a grid of cells as large as the gap of interest is not known beforehand: cells of
+  // separation / 4, searched ring by ring until the ring is farther than the best found.
+  const size_t n = axis.size();
+  double best = std::numeric_limits<double>::infinity();
+  if (n < 2) return best;
+  std::vector<double> s(n, 0.0);
+  for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  const double cell = std::max(1.0, 0.25 * separation_mm);
+  std::map<std::tuple<int, int, int>, std::vector<size_t>> grid;
+  auto key = [&](const Vec3& p) {
+    return std::make_tuple(static_cast<int>(std::floor(p.x() / cell)),
+                           static_cast<int>(std::floor(p.y() / cell)),
+                           static_cast<int>(std::floor(p.z() / cell)));
+  };
+  for (size_t i = 0; i < n; ++i) grid[key(axis[i])].push_back(i);
+  for (size_t i = 0; i < n; ++i) {
+    const auto [x, y, z] = key(axis[i]);
+    for (int ring = 0; ring <= 8 && (ring - 1) * cell < best; ++ring)
+      for (int dx = -ring; dx <= ring; ++dx)
+        for (int dy = -ring; dy <= ring; ++dy)
+          for (int dz = -ring; dz <= ring; ++dz) {
+            if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
+            auto it = grid.find({x + dx, y + dy, z + dz});
+            if (it == grid.end()) continue;
+            for (size_t j : it->second)
+              if (std::abs(s[j] - s[i]) > separation_mm)
+                best = std::min(best, (axis[j] - axis[i]).norm());
+          }
+  }
+  return best;
 }
 
 }  // namespace spiralcool

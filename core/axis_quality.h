@@ -32,6 +32,11 @@ double neighbour_share(const std::vector<Vec3>& axis, const std::vector<double>&
 /// segments). Zero means the axis crosses itself.
 double min_nonadjacent_distance(const std::vector<Vec3>& axis);
 
+/// Smallest distance (mm) between two points of the axis more than `separation_mm` apart along it:
+/// how close neighbouring turns come (tubes need OD + gap). Exact up to 2 × separation_mm; larger
+/// gaps may be reported as +inf.
+double min_turn_gap(const std::vector<Vec3>& axis, double separation_mm);
+
 struct CoverageOptions {
   double radius_mm = 12.0;  ///< a surface point is covered within this distance of an axis (0.6·W)
   double min_boundary_mm = 10.0;  ///< only points with BDM above this count (W/2)

@@ -103,6 +103,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
         }
       }
       a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
+      a.turn_gap_mm = min_turn_gap(a.points, 3.0 * W);
       const auto spacing = neighbour_spacing(a.points, a.bdm, W);
       a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
       a.neighbour_share = neighbour_share(a.points, spacing);
@@ -116,7 +117,8 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     auto score = [&](const ChannelAxis& a) {
       const double margin =
           std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
-      return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 ? 2.0 : 0.0);
+      const bool crowded = o.min_turn_gap_mm > 0 && a.turn_gap_mm < o.min_turn_gap_mm;
+      return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 || crowded ? 2.0 : 0.0);
     };
     std::vector<ChannelAxis> found;
     if (o.pattern == Pattern::kFermat) {
@@ -217,6 +219,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     // A crossing shows as a zero distance between segments that share no point.
     check("self_distance_mm", c.min_self_distance_mm, 1e-3, true, c.id);
     check("drag_failures", c.drag_failures, 0, false, c.id);
+    if (o.min_turn_gap_mm > 0) check("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm, true, c.id);
   }
   check("coverage", d.coverage.share(), o.min_coverage, true, "");
   timer.lap("checks");

@@ -44,6 +44,9 @@ struct SurfacePipelineOptions {
   double spacing_tolerance = 0.1;   ///< spacing check: within pitch·(1 ± this)…
   double spacing_min_share = 0.95;  ///< …over at least this share of the length
   double min_coverage = 0.9;        ///< coverage check: share of the area with BDM > W/2
+  /// Centre lines of neighbouring turns at least this far apart (tube OD + gap; 0: not checked):
+  /// a candidate that comes closer is passed over, and the check `turn_gap_mm` reports it.
+  double min_turn_gap_mm = 0;
 };
 
 /// One channel axis on the surface.
@@ -72,6 +75,7 @@ struct ChannelAxis {
   double fairing_cut_mm = 0;        ///< length dropped at the outlet end: no bendable way through
   double fairing_cut_inlet_mm = 0;  ///< and at the inlet end
   double tightest_radius_mm = 0;    ///< tightest circle through points 4 mm either side, as written
+  double turn_gap_mm = 0;           ///< closest approach of neighbouring turns (min_turn_gap)
 };
 
 /// One verified property of the design, as listed in report.json's `checks`.

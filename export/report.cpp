@@ -99,7 +99,8 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"spacing_within_tolerance", num(c.spacing_share)},
                         {"length_with_neighbouring_turn", num(c.neighbour_share)},
                         {"min_self_distance_mm", num(c.min_self_distance_mm)},
-                        {"tightest_radius_mm", num(c.tightest_radius_mm)}});
+                        {"tightest_radius_mm", num(c.tightest_radius_mm)},
+                        {"turn_gap_mm", num(c.turn_gap_mm)}});
     if (c.faired)
       channels.back()["fairing"] = {{"max_shift_mm", num(c.fairing_shift_mm)},
                                     {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},
