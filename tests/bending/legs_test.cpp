@@ -138,3 +138,22 @@ TEST(Legs, AnEndIsShortenedUntilItsLegKeepsClear) {
       if (c.name == "leg_clashes") EXPECT_EQ(c.value, 0.0) << t.route.id;
   }
 }
+
+// A channel whose ends sit on its region's boundary (a Fermat channel) leaves through the nearest
+// side face of the block, not the back.
+TEST(Legs, EndsOnTheBoundaryLeaveThroughTheNearestSide) {
+  std::vector<Vec3> axis;
+  for (int i = 0; i <= 100; ++i)
+    axis.emplace_back(150.0 - i, 15.0 * std::sin(i * M_PI / 100), 0);  // radius ≥ 67 mm
+  ChannelTubesOptions o;
+  o.legs = block_options();
+  o.legs.radius_mm = 36;
+  o.legs.block = {-100, -200, -50, 200, 200, 100};
+  const auto tubes = design_channel_tubes({{"f", axis, Vec3::UnitZ(), true}}, o);
+  ASSERT_EQ(tubes.size(), 1u);
+  // The inlet at x = 150 is 50 mm from the +x face; the outlet at x = 50 is 150 mm from −x and
+  // +x, 200 from ±y: it takes the first of the nearest, whichever that is, but never the back.
+  EXPECT_EQ(tubes[0].route.inlet.face, "+x");
+  EXPECT_NE(tubes[0].route.outlet.face, "+z");
+  EXPECT_TRUE(tubes[0].tube.pass());
+}
