@@ -135,7 +135,9 @@ TEST(Legs, AnEndIsShortenedUntilItsLegKeepsClear) {
   for (const auto& t : tubes) {
     EXPECT_TRUE(t.tube.pass()) << t.route.id;
     for (const auto& c : t.tube.checks)
-      if (c.name == "leg_clashes") EXPECT_EQ(c.value, 0.0) << t.route.id;
+      if (c.name == "leg_clashes") {
+        EXPECT_EQ(c.value, 0.0) << t.route.id;
+      }
   }
 }
 

@@ -409,8 +409,11 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   // Every check passes but coverage, which the bender's smallest radius (3 × OD) costs at the
   // crowns (docs/bending.md). The tubes — legs included — are within the freeform bender's limits
   // (radius, straights, tolerance), and their legs keep clear of every tube and the part.
-  for (const auto& c : report["checks"])
-    if (c["name"] != "coverage") EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  for (const auto& c : report["checks"]) {
+    if (c["name"] != "coverage") {
+      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+    }
+  }
   const auto block = report["mold_halves"]["block"];
   for (const auto& c : report["channels"]) {
     EXPECT_GE(c["tube"]["min_clr_mm"].get<double>(), 36.0) << c["id"];
