@@ -15,5 +15,5 @@ add_library(spiralcool_bending STATIC
   tube_design.cpp
 )
 target_include_directories(spiralcool_bending PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_bending PUBLIC spiralcool_core)
+target_link_libraries(spiralcool_bending PUBLIC spiralcool_core PRIVATE TBB::tbb)
 target_compile_options(spiralcool_bending PRIVATE ${SPIRALCOOL_WARNINGS})

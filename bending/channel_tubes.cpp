@@ -1,5 +1,7 @@
 #include "bending/channel_tubes.h"
 
+#include <tbb/parallel_for.h>
+
 #include <array>
 #include <cmath>
 
@@ -54,8 +56,10 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
     ob.names.push_back(c.id);
   }
   const double spacing = o.clearance.tube_od_mm + o.clearance.min_tube_gap_mm;
-  std::vector<ChannelTube> out;
-  for (size_t i = 0; i < channels.size(); ++i) {
+  // Each channel is fitted and routed against the others' axes alone, so all side by side, each
+  // into its own slot.
+  std::vector<ChannelTube> out(channels.size());
+  tbb::parallel_for(size_t(0), channels.size(), [&](size_t i) {
     const ChannelTubeInput& c = channels[i];
     ChannelTube t;
     t.axis = c.axis;
@@ -95,8 +99,8 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       t.trimmed_outlet_mm = out_mm;
       clash = clash2;
     }
-    out.push_back(std::move(t));
-  }
+    out[i] = std::move(t);
+  });
   // The final legs against each other too, and the checks.
   std::vector<ChannelRoute> routes;
   for (size_t i = 0; i < out.size(); ++i) {

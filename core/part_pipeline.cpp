@@ -1,5 +1,7 @@
 #include "core/part_pipeline.h"
 
+#include <tbb/parallel_for.h>
+
 #include "core/errors.h"
 #include "core/stage_timer.h"
 #include "core/submesh.h"
@@ -86,6 +88,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   SurfacePipelineOptions so = o.surface;
   so.spiral.pitch_mm = W;
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
+  std::vector<WorkingSurface> candidates;
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
     if (!o.keep_outs.empty()) {
       KeepOutCut cut = cut_keep_outs(half->mesh, o.keep_outs, o.tube_radius_mm);
@@ -93,40 +96,48 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       d.keep_out_area_mm2 += cut.removed_area_mm2;
       half->mesh = std::move(cut.mesh);
     }
-    std::vector<Mesh> pieces = pieces_of(half->mesh);
-    half->mesh = Mesh();
-    int kept = 0;
-    for (size_t i = 0; i < pieces.size(); ++i) {
+    for (Mesh& piece : pieces_of(half->mesh)) {
       WorkingSurface s;
       s.half = half->name;
-      s.mesh = std::move(pieces[i]);
-      s.design = design_surface(s.mesh, so);
-      const double margin = so.spiral.margin_mm < 0 ? 0.5 * W : so.spiral.margin_mm;
-      if (s.design.channels.empty() && s.design.bdm.max_distance < margin) {
-        // A strip nowhere wider than the margin (the rim's underside, say): no working surface.
-        ++d.narrow_pieces;
-        d.narrow_piece_area_mm2 += s.design.area_mm2;
-        continue;
-      }
-      s.name = kept == 0 ? half->name : half->name + "-" + std::to_string(kept + 1);
-      ++kept;
-      int& n = channels_in_half[s.half];
-      // Channel ids of the contract: the half, then a number running over the half's pieces; the
-      // surface's own checks and outcomes are renamed with them.
-      std::map<std::string, std::string> rename;
-      for (ChannelAxis& c : s.design.channels) {
-        const std::string id = s.half + "-" + std::to_string(++n);
-        rename[c.id] = id;
-        c.id = id;
-        d.channels.push_back(c);
-        d.channel_surface.push_back(s.name);
-      }
-      for (auto& out : s.design.outcomes)
-        if (!out.channel.empty()) out.channel = rename[out.channel];
-      for (auto& check : s.design.checks)
-        if (!check.channel.empty()) check.channel = rename[check.channel];
-      d.surfaces.push_back(std::move(s));
+      s.mesh = std::move(piece);
+      candidates.push_back(std::move(s));
     }
+    half->mesh = Mesh();
+  }
+  // The pieces are designed independently, so side by side: each result goes to its own slot,
+  // and everything that depends on the order (names, channel numbers) follows in order.
+  tbb::parallel_for(size_t(0), candidates.size(), [&](size_t i) {
+    candidates[i].design = design_surface(candidates[i].mesh, so);
+  });
+  int kept = 0;
+  std::string last_half;
+  for (WorkingSurface& s : candidates) {
+    if (s.half != last_half) kept = 0, last_half = s.half;
+    const double margin = so.spiral.margin_mm < 0 ? 0.5 * W : so.spiral.margin_mm;
+    if (s.design.channels.empty() && s.design.bdm.max_distance < margin) {
+      // A strip nowhere wider than the margin (the rim's underside, say): no working surface.
+      ++d.narrow_pieces;
+      d.narrow_piece_area_mm2 += s.design.area_mm2;
+      continue;
+    }
+    s.name = kept == 0 ? s.half : s.half + "-" + std::to_string(kept + 1);
+    ++kept;
+    int& n = channels_in_half[s.half];
+    // Channel ids of the contract: the half, then a number running over the half's pieces; the
+    // surface's own checks and outcomes are renamed with them.
+    std::map<std::string, std::string> rename;
+    for (ChannelAxis& c : s.design.channels) {
+      const std::string id = s.half + "-" + std::to_string(++n);
+      rename[c.id] = id;
+      c.id = id;
+      d.channels.push_back(c);
+      d.channel_surface.push_back(s.name);
+    }
+    for (auto& out : s.design.outcomes)
+      if (!out.channel.empty()) out.channel = rename[out.channel];
+    for (auto& check : s.design.checks)
+      if (!check.channel.empty()) check.channel = rename[check.channel];
+    d.surfaces.push_back(std::move(s));
   }
   timer.lap("surfaces");
   return d;
