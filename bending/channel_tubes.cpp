@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "core/errors.h"
 
@@ -49,6 +50,10 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
                                               const ChannelTubesOptions& o) {
   LegObstacles ob;
   ob.part = o.part;
+  // One query on the part for every leg of every channel (its k-d tree is the costly part).
+  std::unique_ptr<ClosestPointQuery> on_part;
+  if (o.part && o.part->n_faces() > 0) on_part = std::make_unique<ClosestPointQuery>(*o.part);
+  ob.part_query = on_part.get();
   ob.zones = o.zones;
   ob.clearance = o.clearance;
   for (const auto& c : channels) {
@@ -98,6 +103,17 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       t.trimmed_inlet_mm = in_mm;
       t.trimmed_outlet_mm = out_mm;
       clash = clash2;
+    }
+    // An end still not clear kept its shortening for nothing: give it its length back.
+    if ((clash[0] && t.trimmed_inlet_mm > 0) || (clash[1] && t.trimmed_outlet_mm > 0)) {
+      const double in_mm = clash[0] ? 0.0 : t.trimmed_inlet_mm;
+      const double out_mm = clash[1] ? 0.0 : t.trimmed_outlet_mm;
+      const std::vector<Vec3> axis = trimmed(c.axis, in_mm, out_mm);
+      t.tube = fitted(c, axis, o.tube);
+      t.route = route(axis, t.tube).first;
+      t.axis = axis;
+      t.trimmed_inlet_mm = in_mm;
+      t.trimmed_outlet_mm = out_mm;
     }
     out[i] = std::move(t);
   });

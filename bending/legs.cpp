@@ -244,12 +244,20 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
   }
 }
 
+/// The obstacles' closest-point query on the part: theirs, or one built here.
+const ClosestPointQuery* part_query(const LegObstacles& ob,
+                                    std::unique_ptr<ClosestPointQuery>& built) {
+  if (ob.part_query) return ob.part_query;
+  if (ob.part && ob.part->n_faces() > 0) built = std::make_unique<ClosestPointQuery>(*ob.part);
+  return built.get();
+}
+
 }  // namespace
 
 std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, const LegOptions& o,
                                      const LegObstacles& ob, double via_mm) {
-  std::unique_ptr<ClosestPointQuery> on_part;
-  if (ob.part && ob.part->n_faces() > 0) on_part = std::make_unique<ClosestPointQuery>(*ob.part);
+  std::unique_ptr<ClosestPointQuery> own_query;
+  const ClosestPointQuery* on_part = part_query(ob, own_query);
   std::vector<std::string> names = ob.names;
   if (names.empty())
     for (const RouteInput& c : channels) names.push_back(c.id);
@@ -294,7 +302,7 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
           const Leg leg = leg_out(end, heading, dir, o, vias[via], run);
           std::vector<LegClash> found;
           const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;
-          clashes_of(leg, own, outlet, ob, on_part.get(), c.id, nullptr, names, found, false);
+          clashes_of(leg, own, outlet, ob, on_part, c.id, nullptr, names, found, false);
           double margin = leg.in_block ? 0.0 : -1e9;
           for (const LegClash& k : found) margin = std::min(margin, k.distance_mm - k.limit_mm);
           clear = margin >= 0;
@@ -314,14 +322,14 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
 }
 
 std::vector<LegClash> leg_clashes(const std::vector<ChannelRoute>& routes, const LegObstacles& ob) {
-  std::unique_ptr<ClosestPointQuery> on_part;
-  if (ob.part && ob.part->n_faces() > 0) on_part = std::make_unique<ClosestPointQuery>(*ob.part);
+  std::unique_ptr<ClosestPointQuery> own_query;
+  const ClosestPointQuery* on_part = part_query(ob, own_query);
   std::vector<std::string> names;
   for (const ChannelRoute& r : routes) names.push_back(r.id);
   std::vector<LegClash> out;
   for (size_t ci = 0; ci < routes.size(); ++ci)
     for (int e = 0; e < 2; ++e)
-      clashes_of(e == 0 ? routes[ci].inlet : routes[ci].outlet, ci, e == 1, ob, on_part.get(),
+      clashes_of(e == 0 ? routes[ci].inlet : routes[ci].outlet, ci, e == 1, ob, on_part,
                  routes[ci].id, &routes, names, out, false);
   return out;
 }

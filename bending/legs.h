@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bending/tube_path.h"
+#include "core/axis_quality.h"
 #include "core/keep_outs.h"
 #include "core/mesh.h"
 
@@ -81,6 +82,8 @@ struct LegObstacles {
   std::vector<std::vector<Vec3>> axes;  ///< every channel's axis, in the order of the channels
   std::vector<std::string> names;       ///< their channel ids (empty: the routed channels' ids)
   const Mesh* part = nullptr;
+  /// A closest-point query built on `part`, shared by the calls (none: each call builds its own).
+  const ClosestPointQuery* part_query = nullptr;
   std::vector<KeepOut> zones;
   LegClearanceOptions clearance;
 };

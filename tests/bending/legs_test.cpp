@@ -159,3 +159,30 @@ TEST(Legs, EndsOnTheBoundaryLeaveThroughTheNearestSide) {
   EXPECT_NE(tubes[0].route.outlet.face, "+z");
   EXPECT_TRUE(tubes[0].tube.pass());
 }
+
+// Where no shortening clears an end — a keep-out covers everything above the channel — the axis
+// keeps its length, and the clash is reported with the zone's name.
+TEST(Legs, AnEndNoShorteningClearsKeepsItsLengthAndIsReported) {
+  std::vector<Vec3> axis;
+  for (int i = 0; i <= 200; ++i) axis.emplace_back(i, 0, 0);
+  ChannelTubesOptions o;
+  o.legs = block_options();
+  o.legs.radius_mm = 36;
+  o.legs.block = {-100, -100, -50, 300, 100, 100};
+  KeepOut lid;
+  lid.kind = KeepOut::Kind::kBox;
+  lid.name = "keep-out 1";
+  lid.lo = Vec3(-100, -100, 3);  // 3 mm above the axis: closer than OD/2 = 6 everywhere
+  lid.hi = Vec3(300, 100, 100);
+  o.zones = {lid};
+  const auto tubes = design_channel_tubes({{"1", axis, Vec3::UnitZ(), false}}, o);
+  ASSERT_EQ(tubes.size(), 1u);
+  EXPECT_EQ(tubes[0].trimmed_inlet_mm, 0.0);
+  EXPECT_EQ(tubes[0].trimmed_outlet_mm, 0.0);
+  EXPECT_EQ(tubes[0].axis.size(), axis.size());
+  bool reported = false;
+  for (const auto& c : tubes[0].tube.checks)
+    if (c.name == "leg_clearance" && c.to.rfind("keep-out 1", 0) == 0) reported = true;
+  EXPECT_TRUE(reported);
+  EXPECT_FALSE(tubes[0].tube.pass());
+}
