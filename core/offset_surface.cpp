@@ -154,10 +154,19 @@ OffsetResult offset_surface(const Mesh& part, const OffsetOptions& o) {
     }
     ++r.split_quads;
   }
+  // OpenVDB's output is indexed and, for a level set, manifold: built directly. Only if OpenMesh
+  // refuses a face does it go through the repairs meant for user files (welding, orientation).
   try {
-    r.mesh = mesh_from_soup(std::move(pts), std::move(faces), "offset surface").mesh;
-  } catch (const InputError& e) {
-    throw DesignError(std::string("the offset surface is not a clean mesh: ") + e.what());
+    std::vector<Face> tris;
+    tris.reserve(faces.size());
+    for (const auto& f : faces) tris.push_back({f[0], f[1], f[2]});
+    r.mesh = make_mesh(pts, tris, "offset surface");
+  } catch (const InputError&) {
+    try {
+      r.mesh = mesh_from_soup(std::move(pts), std::move(faces), "offset surface").mesh;
+    } catch (const InputError& e) {
+      throw DesignError(std::string("the offset surface is not a clean mesh: ") + e.what());
+    }
   }
   r.collapsed_edges = collapse_short_edges(r.mesh, 0.25 * o.voxel_mm);
   project_to_offset(part, o.distance_mm, r);
