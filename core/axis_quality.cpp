@@ -319,4 +319,11 @@ double min_turn_gap(const std::vector<Vec3>& axis, double separation_mm) {
   return best;
 }
 
+double point_polyline_distance(const Vec3& p, const std::vector<Vec3>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
+  return best;
+}
+
 }  // namespace spiralcool

@@ -59,6 +59,9 @@ CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
 /// Distance (mm) from p to the segment ab (to a when a = b).
 double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
 
+/// Distance (mm) from p to a polyline (+inf for fewer than two points), by every segment.
+double point_polyline_distance(const Vec3& p, const std::vector<Vec3>& line);
+
 /// The point of triangle abc closest to p.
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

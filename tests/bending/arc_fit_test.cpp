@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "tests/bending/test_axes.h"
 
 using namespace spiralcool;
 
@@ -17,17 +18,6 @@ std::vector<Vec3> helix(double R, double c, double turns, double step) {
   for (double s = 0; s <= turns * 2 * M_PI * speed; s += step) {
     const double t = s / speed;
     p.emplace_back(R * std::cos(t), R * std::sin(t), c * t);
-  }
-  return p;
-}
-
-/// Archimedean spiral r = a + b·θ in z = 0, sampled about every `step` mm.
-std::vector<Vec3> archimedes(double a, double b, double turns, double step) {
-  std::vector<Vec3> p;
-  for (double t = 0; t <= turns * 2 * M_PI;) {
-    const double r = a + b * t;
-    p.emplace_back(r * std::cos(t), r * std::sin(t), 0.0);
-    t += step / std::hypot(r, b);
   }
   return p;
 }
@@ -54,7 +44,7 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
   const double a = 40, b = 20 / (2 * M_PI);
   FreeformOptions o;
   o.min_clr_mm = 30;
-  const TubeFit f = fit_freeform(archimedes(a, b, 4, 1.0), o);
+  const TubeFit f = fit_freeform(test::archimedes(a, b, 4, 1.0), o);
   EXPECT_TRUE(f.issues.empty());
   EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
   // Curvature of r = a + bθ: (r² + 2b²) / (r² + b²)^(3/2); compare at each bend's point.
@@ -72,7 +62,7 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
 TEST(ArcFit, TurnsTighterThanTheSmallestRadiusAreReportedWhereTheyAre) {
   // A spiral whose inner turns have radii below 50 mm, with min_clr 50: every such bend is listed.
   const FreeformOptions o{50.0, 0.0, 0.5};
-  const TubeFit f = fit_freeform(archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
+  const TubeFit f = fit_freeform(test::archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
   ASSERT_FALSE(f.issues.empty());
   for (const auto& issue : f.issues) {
     if (issue.name != "min_clr") continue;

@@ -7,31 +7,11 @@
 #include "bending/tube_design.h"
 #include "core/axis_quality.h"
 #include "core/errors.h"
+#include "tests/bending/test_axes.h"
 
 using namespace spiralcool;
 
-namespace {
-
-/// Planar Archimedean spiral r = a + b·φ sampled every `step` mm.
-std::vector<Vec3> archimedes(double a, double b, double turns, double step) {
-  std::vector<Vec3> p;
-  double phi = 0;
-  while (phi < 2 * M_PI * turns) {
-    const double r = a + b * phi;
-    p.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
-    phi += step / std::hypot(r, b);
-  }
-  return p;
-}
-
-double distance_to(const std::vector<Vec3>& line, const Vec3& q) {
-  double best = 1e300;
-  for (size_t i = 0; i + 1 < line.size(); ++i)
-    best = std::min(best, point_segment_distance(q, line[i], line[i + 1]));
-  return best;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 // An axis a rotary-draw bender made — straights and arcs of the die's radius, in three planes —
 // is fitted as itself: one bend per die arc, at the die's radius, on the original intersection
@@ -61,7 +41,7 @@ TEST(RotaryFit, ADieBentAxisComesBackAsItself) {
 // below the clamp is reported at its place on the tube, and the alternatives name the freeform
 // process, which can make it.
 TEST(RotaryFit, ASpiralIsReportedInfeasibleWithPlacesAndAlternatives) {
-  const std::vector<Vec3> axis = archimedes(60.0, 90.0 / (2 * M_PI * 3), 3.0, 1.0);
+  const std::vector<Vec3> axis = test::archimedes(60.0, 90.0 / (2 * M_PI * 3), 3.0, 1.0);
   TubeOptions o;
   o.process = BendProcess::kRotaryDraw;
   const TubeDesign t = design_tube(axis, o);
@@ -74,7 +54,7 @@ TEST(RotaryFit, ASpiralIsReportedInfeasibleWithPlacesAndAlternatives) {
     EXPECT_FALSE(c.pass);
     EXPECT_LT(c.value, 36.0);
     EXPECT_EQ(c.limit, 36.0);
-    EXPECT_LT(distance_to(axis, c.at), 2.0);  // the middle of a chord, near the axis
+    EXPECT_LT(point_polyline_distance(c.at, axis), 2.0);  // the middle of a chord, near the axis
   }
   EXPECT_GT(places, 10);
   for (size_t i = 1; i <= t.fit.path.bends(); ++i) EXPECT_DOUBLE_EQ(t.fit.path.clr[i], 36.0);

@@ -21,13 +21,6 @@ std::vector<Vec3> polyline(const std::vector<Vec3>& corners, double step) {
   return out;
 }
 
-double distance_to(const std::vector<Vec3>& line, const Vec3& q) {
-  double best = 1e300;
-  for (size_t i = 0; i + 1 < line.size(); ++i)
-    best = std::min(best, point_segment_distance(q, line[i], line[i + 1]));
-  return best;
-}
-
 struct Faired {
   Mesh mesh = make_square(300.0);
   std::vector<double> bdm;
@@ -62,13 +55,13 @@ TEST(AxisFairing, SquareCornersBecomeFilletsOfTheRadius) {
   EXPECT_GT(r.max_shift_mm, 0.5 * fillet_cut);
   EXPECT_LT(r.max_shift_mm, 2.0 * fillet_cut);
   for (const Vec3 corner : {Vec3(250, 50, 0), Vec3(250, 250, 0), Vec3(50, 250, 0)}) {
-    const double d = distance_to(r.points, corner);
+    const double d = point_polyline_distance(corner, r.points);
     EXPECT_GT(d, 0.7 * fillet_cut);
     EXPECT_LT(d, 1.6 * fillet_cut);
   }
   // The sides' middles stay where they were laid.
   for (const Vec3 mid : {Vec3(250, 150, 0), Vec3(150, 250, 0), Vec3(50, 150, 0)})
-    EXPECT_LT(distance_to(r.points, mid), 0.05);
+    EXPECT_LT(point_polyline_distance(mid, r.points), 0.05);
 }
 
 // An axis that is bendable as laid is returned as it was.
