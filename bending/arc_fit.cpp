@@ -48,8 +48,7 @@ std::vector<size_t> simplify(const std::vector<Vec3>& p, double tol) {
 /// max_shift from where it was.
 std::vector<Vec3> smoothed_within(const std::vector<Vec3>& p, double window, double max_shift) {
   const size_t n = p.size();
-  std::vector<double> s(n, 0.0);
-  for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  const std::vector<double> s = arc_lengths(p);
   std::vector<Vec3> out = p;
   size_t lo = 0, hi = 0;
   Vec3 sum = Vec3::Zero();
@@ -174,9 +173,7 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr)
 /// A polyline by arc length, for points and tangents anywhere along it.
 class ArcLength {
  public:
-  explicit ArcLength(const std::vector<Vec3>& p) : p_(p), s_(p.size(), 0.0) {
-    for (size_t i = 1; i < p.size(); ++i) s_[i] = s_[i - 1] + (p[i] - p[i - 1]).norm();
-  }
+  explicit ArcLength(const std::vector<Vec3>& p) : p_(p), s_(arc_lengths(p)) {}
   double length() const { return s_.back(); }
   Vec3 at(double s) const {
     s = std::clamp(s, 0.0, length());
@@ -259,8 +256,7 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
                                                                  const ArcLength& al,
                                                                  double max_spacing, double within,
                                                                  double min_clr, double h) {
-  std::vector<double> cum(axis.size(), 0.0);
-  for (size_t i = 1; i < axis.size(); ++i) cum[i] = cum[i - 1] + (axis[i] - axis[i - 1]).norm();
+  const std::vector<double> cum = arc_lengths(axis);
   auto index_at = [&](double s) {
     return static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), s) - cum.begin());
   };
@@ -375,7 +371,7 @@ namespace {
 TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, TubePath path,
                    double tolerance_mm, double setting) {
   TubeFit fit;
-  for (size_t i = 1; i < axis.size(); ++i) fit.axis_length_mm += (axis[i] - axis[i - 1]).norm();
+  fit.axis_length_mm = polyline_length(axis);
   fit.chord_tolerance_mm = setting;
   fit.path = std::move(path);
   fit.lra = lra_from_path(fit.path);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {
@@ -14,8 +15,7 @@ namespace {
 
 /// The axis without `inlet_mm` of its length at the inlet and `outlet_mm` at the outlet.
 std::vector<Vec3> trimmed(const std::vector<Vec3>& axis, double inlet_mm, double outlet_mm) {
-  std::vector<double> s(axis.size(), 0.0);
-  for (size_t i = 1; i < axis.size(); ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  const std::vector<double> s = arc_lengths(axis);
   std::vector<Vec3> out;
   for (size_t i = 0; i < axis.size(); ++i)
     if (s[i] >= inlet_mm && s[i] <= s.back() - outlet_mm) out.push_back(axis[i]);

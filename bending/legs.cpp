@@ -186,8 +186,7 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
   };
   for (size_t cj = 0; cj < ob.axes.size(); ++cj) {
     const std::vector<Vec3>& axis = ob.axes[cj];
-    std::vector<double> s(axis.size(), 0.0);
-    for (size_t i = 1; i < axis.size(); ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+    const std::vector<double> s = arc_lengths(axis);
     const double root = outlet ? s.back() : 0.0;
     double worst = std::numeric_limits<double>::infinity();
     Vec3 at = Vec3::Zero();

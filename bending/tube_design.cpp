@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {
@@ -126,8 +127,7 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
     if (passes(axis, q, a)) out.push_back(a);
   }
   // The first place along the axis that breaks a limit; the channel ended before it.
-  std::vector<double> s(axis.size(), 0.0);
-  for (size_t i = 1; i < axis.size(); ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  const std::vector<double> s = arc_lengths(axis);
   double first = t.fit.max_deviation_mm > o.tolerance() ? s[t.fit.worst_axis_point] : s.back();
   for (const TubeCheck& c : t.checks)
     if (!c.pass && c.has_at) first = std::min(first, position_along(axis, s, c.at));

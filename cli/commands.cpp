@@ -392,9 +392,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     ChannelAxis& c = d.channels[i];
     if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
       c.points = bent[i].axis;
-      c.length_mm = 0;
-      for (size_t k = 1; k < c.points.size(); ++k)
-        c.length_mm += (c.points[k] - c.points[k - 1]).norm();
+      c.length_mm = bent[i].tube.fit.axis_length_mm;
     }
     const TubeDesign& t = bent[i].tube;
     write_file(out.file("tube_" + c.id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
@@ -508,9 +506,8 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     write_file(out.file("tube_" + id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
     write_file(out.file("tube_" + id + "_lra.csv"), tube_lra_csv(t.fit.lra));
     write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
-    double length = 0;
-    for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-    channels.push_back({{"id", id}, {"axis_length_mm", length}, {"tube", tube_block(t, o)}});
+    channels.push_back(
+        {{"id", id}, {"axis_length_mm", t.fit.axis_length_mm}, {"tube", tube_block(t, o)}});
     append_tube_checks(checks, t, id);
     pass = say_failed_tube_checks(t, id) && pass;
   }

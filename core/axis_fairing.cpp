@@ -13,8 +13,7 @@ namespace {
 
 /// The polyline at n evenly spaced points along its length (ends kept).
 std::vector<Vec3> resampled(const std::vector<Vec3>& p, double step) {
-  std::vector<double> s(p.size(), 0.0);
-  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  const std::vector<double> s = arc_lengths(p);
   const double L = s.back();
   const size_t n = std::max<size_t>(2, static_cast<size_t>(std::ceil(L / step)) + 1);
   std::vector<Vec3> out(n);

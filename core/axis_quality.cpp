@@ -292,8 +292,7 @@ double min_turn_gap(const std::vector<Vec3>& axis, double separation_mm) {
   const size_t n = axis.size();
   double best = std::numeric_limits<double>::infinity();
   if (n < 2) return best;
-  std::vector<double> s(n, 0.0);
-  for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (axis[i] - axis[i - 1]).norm();
+  const std::vector<double> s = arc_lengths(axis);
   const double cell = std::max(1.0, 0.25 * separation_mm);
   std::map<std::tuple<int, int, int>, std::vector<size_t>> grid;
   auto key = [&](const Vec3& p) {
@@ -324,6 +323,16 @@ double point_polyline_distance(const Vec3& p, const std::vector<Vec3>& line) {
   for (size_t i = 0; i + 1 < line.size(); ++i)
     best = std::min(best, point_segment_distance(p, line[i], line[i + 1]));
   return best;
+}
+
+std::vector<double> arc_lengths(const std::vector<Vec3>& p) {
+  std::vector<double> s(p.size(), 0.0);
+  for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  return s;
+}
+
+double polyline_length(const std::vector<Vec3>& p) {
+  return p.empty() ? 0.0 : arc_lengths(p).back();
 }
 
 }  // namespace spiralcool

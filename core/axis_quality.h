@@ -56,6 +56,12 @@ struct CoverageResult {
 CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
                         const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& options);
 
+/// Arc length from the first point to each point of a polyline (0 for the first).
+std::vector<double> arc_lengths(const std::vector<Vec3>& p);
+
+/// Length (mm) of a polyline: arc_lengths(p).back(), 0 for fewer than two points.
+double polyline_length(const std::vector<Vec3>& p);
+
 /// Distance (mm) from p to the segment ab (to a when a = b).
 double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
 

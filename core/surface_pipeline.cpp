@@ -97,9 +97,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
           a.fairing_cut_mm = f.cut_length_mm;
           a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
           if (f.cut) a.end = SpiralEnd::kMinRadius;
-          a.length_mm = 0;
-          for (size_t i = 1; i < a.points.size(); ++i)
-            a.length_mm += (a.points[i] - a.points[i - 1]).norm();
+          a.length_mm = polyline_length(a.points);
         }
       }
       a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
