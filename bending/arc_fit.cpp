@@ -12,6 +12,17 @@
 
 namespace spiralcool {
 
+bool crossing_ahead(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1, Vec3& x) {
+  const Vec3 w = q0 - q1;
+  const double b = t0.dot(t1), d = t0.dot(w), e = t1.dot(w);
+  const double den = 1.0 - b * b;
+  if (den < 1e-10) return false;
+  const double alpha = (b * e - d) / den, beta = (e - b * d) / den;
+  if (alpha <= 0 || beta >= 0) return false;
+  x = 0.5 * (q0 + alpha * t0 + q1 + beta * t1);
+  return true;
+}
+
 namespace {
 
 /// Douglas–Peucker: indices of the vertices kept so that every dropped point lies within tol of the
@@ -202,13 +213,7 @@ class ArcLength {
 /// vertex would lie behind a tangent point (no arc: a straight).
 bool arc_between(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1, Vec3& x,
                  double& tangent_length) {
-  const Vec3 w = q0 - q1;
-  const double b = t0.dot(t1), d = t0.dot(w), e = t1.dot(w);
-  const double den = 1.0 - b * b;
-  if (den < 1e-10) return false;
-  const double alpha = (b * e - d) / den, beta = (e - b * d) / den;
-  if (alpha <= 0 || beta >= 0) return false;
-  x = 0.5 * (q0 + alpha * t0 + q1 + beta * t1);
+  if (!crossing_ahead(q0, t0, q1, t1, x)) return false;
   tangent_length = 0.5 * ((x - q0).norm() + (x - q1).norm());
   return true;
 }

@@ -54,6 +54,11 @@ std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_
 TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
                     double setting);
 
+/// Where the lines q0 + α·t0 and q1 + β·t1 (unit directions) come closest — the midpoint of their
+/// two closest points — when α > 0 and β < 0: q0's line runs on to it and q1's comes from it, as
+/// for a bend vertex between two tangent points. False for parallel lines or a crossing behind.
+bool crossing_ahead(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1, Vec3& x);
+
 /// The polyline without the vertices where it runs straight on (they make no bend).
 std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v);
 

@@ -105,16 +105,9 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
     const Vec3 a = v[k - 1], b = v[k], c = v[k + 1], d = v[k + 2];
     const double t0 = die * half_tan(a, b, c), t1 = die * half_tan(b, c, d);
     const Vec3 u0 = (b - a).normalized(), u2 = (d - c).normalized();
-    const double bb = u0.dot(u2), den = 1.0 - bb * bb;
-    bool merge = (c - b).norm() - t0 - t1 < clamp && den > 1e-10;
     Vec3 x = Vec3::Zero();
-    if (merge) {
-      const Vec3 w = b - c;
-      const double dd = u0.dot(w), ee = u2.dot(w);
-      const double alpha = (bb * ee - dd) / den, beta = (ee - bb * dd) / den;
-      x = 0.5 * (b + alpha * u0 + c + beta * u2);
-      merge = alpha > 0 && beta < 0 && (x - a).norm() > 1e-6 && (d - x).norm() > 1e-6;
-    }
+    bool merge = (c - b).norm() - t0 - t1 < clamp && crossing_ahead(b, u0, c, u2, x) &&
+                 (x - a).norm() > 1e-6 && (d - x).norm() > 1e-6;
     if (merge) {
       // From where the arc before ends to where the arc after begins: those arcs cut their own
       // corners, and the axis follows them there.
@@ -125,12 +118,8 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
       const std::vector<Vec3> local = bend_polyline(from, x, to, die);
       const size_t i0 = nearest(from, lo_hint), i1 = nearest(to, i0);
       double worst = 0;
-      for (size_t i = i0; i <= i1 && worst <= tolerance; ++i) {
-        double best = 1e300;
-        for (size_t j = 0; j + 1 < local.size(); ++j)
-          best = std::min(best, point_segment_distance(axis[i], local[j], local[j + 1]));
-        worst = std::max(worst, best);
-      }
+      for (size_t i = i0; i <= i1 && worst <= tolerance; ++i)
+        worst = std::max(worst, point_polyline_distance(axis[i], local));
       for (size_t j = 0; j < local.size() && worst <= tolerance; ++j) {
         double best = 1e300;
         for (size_t i = i0; i < i1; ++i)
