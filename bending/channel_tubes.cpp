@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "core/axis_quality.h"
 #include "core/errors.h"
@@ -66,55 +67,53 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
   std::vector<ChannelTube> out(channels.size());
   tbb::parallel_for(size_t(0), channels.size(), [&](size_t i) {
     const ChannelTubeInput& c = channels[i];
-    ChannelTube t;
-    t.axis = c.axis;
-    t.tube = fitted(c, c.axis, o.tube);
     // Legs for this channel alone against every axis, the part and the zones; an end whose leg
     // clashes is shortened and the axis fitted again, until clear or out of tries.
-    auto route = [&](const std::vector<Vec3>& axis, const TubeDesign& tube) {
+    auto route = [&](ChannelTube& t) {
       LegObstacles own = ob;
-      own.axes[i] = axis;
-      RouteInput in = route_input(c, axis, tube.fit.path, o);
+      own.axes[i] = t.axis;
+      RouteInput in = route_input(c, t.axis, t.tube.fit.path, o);
       in.own_axis = static_cast<int>(i);
-      std::vector<ChannelRoute> r = route_legs({in}, o.legs, own, o.via_mm);
+      t.route = route_legs({in}, o.legs, own, o.via_mm)[0];
       // Clashes of this channel's legs: leg_clashes() over a set where the others have no legs.
       std::vector<ChannelRoute> all(channels.size());
       for (size_t j = 0; j < channels.size(); ++j) all[j].id = channels[j].id;
-      all[i] = r[0];
-      bool clash[2] = {false, false};
+      all[i] = t.route;
+      std::array<bool, 2> clash = {false, false};
       for (const LegClash& k : leg_clashes(all, own))
         if (k.channel == c.id) clash[k.end == "outlet"] = true;
-      return std::make_pair(r[0], std::array<bool, 2>{clash[0], clash[1]});
+      return clash;
     };
-    auto [r, clash] = route(t.axis, t.tube);
-    t.route = r;
+    // The channel shortened by these lengths at its ends, fitted and routed; none if it was to
+    // keep passing its tube checks and does not.
+    auto attempt = [&](double in_mm, double out_mm, bool keep_passing,
+                       std::array<bool, 2>& clash) -> std::optional<ChannelTube> {
+      ChannelTube t;
+      t.axis = trimmed(c.axis, in_mm, out_mm);
+      t.tube = fitted(c, t.axis, o.tube);
+      if (keep_passing && !t.tube.pass()) return std::nullopt;
+      t.trimmed_inlet_mm = in_mm;
+      t.trimmed_outlet_mm = out_mm;
+      clash = route(t);
+      return t;
+    };
+    std::array<bool, 2> clash;
+    ChannelTube t = *attempt(0.0, 0.0, false, clash);
     for (int k = 1; k <= o.max_trims && (clash[0] || clash[1]); ++k) {
-      const double in_mm = clash[0] ? k * spacing : t.trimmed_inlet_mm;
-      const double out_mm = clash[1] ? k * spacing : t.trimmed_outlet_mm;
-      const std::vector<Vec3> axis = trimmed(c.axis, in_mm, out_mm);
-      TubeDesign tube = fitted(c, axis, o.tube);
-      auto [r2, clash2] = route(axis, tube);
+      std::array<bool, 2> now;
       // Shortening must not cost the tube its own checks (a rotary-draw spiral that fails them
       // anyway may still be shortened for its legs).
-      if (!tube.pass() && t.tube.pass()) continue;
-      t.axis = axis;
-      t.tube = std::move(tube);
-      t.route = r2;
-      t.trimmed_inlet_mm = in_mm;
-      t.trimmed_outlet_mm = out_mm;
-      clash = clash2;
+      std::optional<ChannelTube> shorter =
+          attempt(clash[0] ? k * spacing : t.trimmed_inlet_mm,
+                  clash[1] ? k * spacing : t.trimmed_outlet_mm, t.tube.pass(), now);
+      if (!shorter) continue;
+      t = std::move(*shorter);
+      clash = now;
     }
     // An end still not clear kept its shortening for nothing: give it its length back.
-    if ((clash[0] && t.trimmed_inlet_mm > 0) || (clash[1] && t.trimmed_outlet_mm > 0)) {
-      const double in_mm = clash[0] ? 0.0 : t.trimmed_inlet_mm;
-      const double out_mm = clash[1] ? 0.0 : t.trimmed_outlet_mm;
-      const std::vector<Vec3> axis = trimmed(c.axis, in_mm, out_mm);
-      t.tube = fitted(c, axis, o.tube);
-      t.route = route(axis, t.tube).first;
-      t.axis = axis;
-      t.trimmed_inlet_mm = in_mm;
-      t.trimmed_outlet_mm = out_mm;
-    }
+    if ((clash[0] && t.trimmed_inlet_mm > 0) || (clash[1] && t.trimmed_outlet_mm > 0))
+      t = *attempt(clash[0] ? 0.0 : t.trimmed_inlet_mm, clash[1] ? 0.0 : t.trimmed_outlet_mm, false,
+                   clash);
     out[i] = std::move(t);
   });
   // The final legs against each other too, and the checks.
