@@ -393,8 +393,6 @@ TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, 
       fit.worst_axis_point = i;
     }
   }
-  fit.bends_per_m =
-      1000.0 * static_cast<double>(fit.path.bends()) / std::max(fit.lra.cut_length_mm, 1e-9);
   return fit;
 }
 

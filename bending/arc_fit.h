@@ -8,6 +8,7 @@
 /// cannot make — an arc below its smallest radius, a straight below its shortest — is never hidden:
 /// each is reported with where and by how much.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,12 @@ struct TubeFit {
   LraTable lra;
   double max_deviation_mm = 0;  ///< exact, both ways between the centre line and the axis
   double axis_length_mm = 0;
-  size_t worst_axis_point = 0;  ///< the axis point farthest from the centre line (or 0)
-  double bends_per_m = 0;
+  size_t worst_axis_point = 0;    ///< the axis point farthest from the centre line (or 0)
   double chord_tolerance_mm = 0;  ///< the setting used: tangent-point spacing or chord tolerance
   std::vector<FitIssue> issues;   ///< empty when the bender can make the tube as fitted
+  double bends_per_m() const {
+    return 1000.0 * static_cast<double>(path.bends()) / std::max(lra.cut_length_mm, 1e-9);
+  }
 };
 
 /// \throw InputError for fewer than two points, a non-finite coordinate, two consecutive points

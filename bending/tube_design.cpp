@@ -161,8 +161,6 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
 void replace_path(TubeDesign& t, TubePath path, const TubeOptions& o) {
   t.fit.path = std::move(path);
   t.fit.lra = lra_from_path(t.fit.path);
-  t.fit.bends_per_m =
-      1000.0 * static_cast<double>(t.fit.path.bends()) / std::max(t.fit.lra.cut_length_mm, 1e-9);
   t.machine = machine_table(t.fit.lra, o.machine);
   t.checks = checks_of(t.fit, o);
 }

@@ -156,7 +156,7 @@ nlohmann::json tube_block(const TubeDesign& t, const TubeOptions& o) {
                       {"cut_length_mm", num(t.fit.lra.cut_length_mm)},
                       {"machine_cut_length_mm", num(t.machine.cut_length_mm)},
                       {"bends", t.fit.path.bends()},
-                      {"bends_per_m", num(t.fit.bends_per_m)},
+                      {"bends_per_m", num(t.fit.bends_per_m())},
                       {"min_clr_mm", num(t.fit.lra.min_clr_mm)},
                       {"min_straight_mm", num(t.fit.lra.min_straight_mm)},
                       {"max_deviation_mm", num(t.fit.max_deviation_mm)},

@@ -37,7 +37,7 @@ TEST(ArcFit, HelixGetsItsOwnRadiusWithinTolerance) {
   ASSERT_GT(f.path.bends(), 10u);
   // Interior bends (not the two at the ends, whose arcs take a whole end straight).
   for (size_t i = 2; i + 1 < f.path.bends(); ++i) EXPECT_NEAR(f.path.clr[i], rho, 0.05 * rho) << i;
-  ::testing::Test::RecordProperty("bends_per_m", std::to_string(f.bends_per_m));
+  ::testing::Test::RecordProperty("bends_per_m", std::to_string(f.bends_per_m()));
 }
 
 TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
