@@ -371,10 +371,21 @@ std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_
   return smoothed_within(axis, 6.0, tolerance_mm / 3.0);
 }
 
-namespace {
-/// measure_fit() with the axis already in a grid (the fits measure many candidates).
-TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, TubePath path,
-                   double tolerance_mm, double setting) {
+struct AxisGauge::Impl {
+  Impl(const std::vector<Vec3>& a, double tol) : axis(a), tolerance_mm(tol), grid(a, 4.0 * tol) {}
+  const std::vector<Vec3>& axis;
+  double tolerance_mm;
+  SegmentGrid grid;
+};
+
+AxisGauge::AxisGauge(const std::vector<Vec3>& axis, double tolerance_mm)
+    : impl_(std::make_unique<Impl>(axis, tolerance_mm)) {}
+
+AxisGauge::~AxisGauge() = default;
+
+TubeFit AxisGauge::measure(TubePath path, double setting) const {
+  const std::vector<Vec3>& axis = impl_->axis;
+  const double tolerance_mm = impl_->tolerance_mm;
   TubeFit fit;
   fit.axis_length_mm = polyline_length(axis);
   fit.chord_tolerance_mm = setting;
@@ -385,7 +396,7 @@ TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, 
   const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * tolerance_mm);
   const SegmentGrid line_grid(line, 4.0 * tolerance_mm);
   for (const Vec3& q : line)
-    fit.max_deviation_mm = std::max(fit.max_deviation_mm, axis_grid.distance(q));
+    fit.max_deviation_mm = std::max(fit.max_deviation_mm, impl_->grid.distance(q));
   for (size_t i = 0; i < axis.size(); ++i) {
     const double d = line_grid.distance(axis[i]);
     if (d > fit.max_deviation_mm) {
@@ -394,14 +405,6 @@ TubeFit measure_on(const std::vector<Vec3>& axis, const SegmentGrid& axis_grid, 
     }
   }
   return fit;
-}
-
-}  // namespace
-
-TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
-                    double setting) {
-  const SegmentGrid axis_grid(axis, 4.0 * tolerance_mm);
-  return measure_on(axis, axis_grid, std::move(path), tolerance_mm, setting);
 }
 
 TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
@@ -416,9 +419,9 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   // smoothed within a third of the tolerance; the deviation is still measured from the axis.
   const std::vector<Vec3> smooth = smoothed_axis(axis, o.tolerance_mm);
   const ArcLength arc_length(smooth);
-  const SegmentGrid axis_grid(axis, 4.0 * o.tolerance_mm);
+  const AxisGauge gauge(axis, o.tolerance_mm);
   auto measure_path = [&](TubePath path, double setting) {
-    return measure_on(axis, axis_grid, std::move(path), o.tolerance_mm, setting);
+    return gauge.measure(std::move(path), setting);
   };
   auto measure = [&](std::vector<Vec3> v, double setting) {
     return measure_path(fillet(without_straight_vertices(v), o.min_straight_mm, o.min_clr_mm),

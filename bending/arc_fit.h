@@ -9,6 +9,7 @@
 /// each is reported with where and by how much.
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,10 +53,23 @@ void check_axis(const std::vector<Vec3>& axis);
 /// what the fits follow (the mesh leaves kinks an edge long that no bender should).
 std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_mm);
 
-/// A path measured against its axis: LRA table, exact two-way deviation, bends per metre;
-/// `setting` is recorded as chord_tolerance_mm. No issues are filled in.
-TubeFit measure_fit(const std::vector<Vec3>& axis, TubePath path, double tolerance_mm,
-                    double setting);
+/// An axis made ready to measure fitted paths against — its segments put in a grid once, since a
+/// fit measures many candidates.
+class AxisGauge {
+ public:
+  AxisGauge(const std::vector<Vec3>& axis, double tolerance_mm);
+  ~AxisGauge();
+  AxisGauge(const AxisGauge&) = delete;
+  AxisGauge& operator=(const AxisGauge&) = delete;
+
+  /// The path measured against the axis: LRA table and exact two-way deviation; `setting` is
+  /// recorded as chord_tolerance_mm. No issues are filled in.
+  TubeFit measure(TubePath path, double setting) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Where the lines q0 + α·t0 and q1 + β·t1 (unit directions) come closest — the midpoint of their
 /// two closest points — when α > 0 and β < 0: q0's line runs on to it and q1's comes from it, as

@@ -178,16 +178,17 @@ TubeFit fit_rotary(const std::vector<Vec3>& axis, const RotaryOptions& o) {
     return within;
   };
   const double max_spacing = 2.0 * std::sqrt(8.0 * die * o.tolerance_mm);
+  const AxisGauge gauge(axis, o.tolerance_mm);
   for (double share = 0.8; share > 0.1; share *= 0.7) {
     std::vector<Vec3> v =
         merged_bends(arc_spline(smooth, max_spacing, share * o.tolerance_mm, 0).vertices, axis, die,
                      o.clamp_mm, o.tolerance_mm);
-    if (consider(measure_fit(axis, filleted_at(std::move(v), die), o.tolerance_mm, share))) break;
+    if (consider(gauge.measure(filleted_at(std::move(v), die), share))) break;
   }
   for (double share = 0.8; share > 0.1; share *= 0.7) {
     std::vector<Vec3> v;
     for (size_t i : greedy_chords(smooth, share * o.tolerance_mm)) v.push_back(smooth[i]);
-    if (consider(measure_fit(axis, filleted_at(std::move(v), die), o.tolerance_mm, share))) break;
+    if (consider(gauge.measure(filleted_at(std::move(v), die), share))) break;
   }
   // What the machine cannot hold, straight by straight: row 0 is the first straight (grip), the
   // last row the last (tail), the others lie between bends (clamp).
