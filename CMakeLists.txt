@@ -16,9 +16,13 @@ endif()
 option(SPIRALCOOL_TESTS "Build the test suite" ON)
 option(SPIRALCOOL_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPIRALCOOL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SPIRALCOOL_WERROR "Treat warnings in SpiralCool's own code as errors (on in CI)" OFF)
 
-# Warnings apply to our own targets only, never to the libraries' headers.
+# Warnings apply to our own targets only; the libraries' headers are included as SYSTEM headers.
 set(SPIRALCOOL_WARNINGS -Wall -Wextra -Wpedantic)
+if(SPIRALCOOL_WERROR)
+  list(APPEND SPIRALCOOL_WARNINGS -Werror)
+endif()
 if(SPIRALCOOL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -29,8 +33,16 @@ find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-# Debian ships OpenVDB's find module, not a config file.
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(nanoflann REQUIRED)
+# Debian ships OpenVDB's find module (in the library directory), not a config file.
+find_file(SPIRALCOOL_FIND_OPENVDB FindOpenVDB.cmake
+  PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB lib/cmake/OpenVDB lib64/cmake/OpenVDB
+  DOC "OpenVDB's FindOpenVDB.cmake")
+if(NOT SPIRALCOOL_FIND_OPENVDB)
+  message(FATAL_ERROR "FindOpenVDB.cmake not found: install libopenvdb-dev or set SPIRALCOOL_FIND_OPENVDB")
+endif()
+get_filename_component(SPIRALCOOL_OPENVDB_MODULE_DIR "${SPIRALCOOL_FIND_OPENVDB}" DIRECTORY)
+list(APPEND CMAKE_MODULE_PATH "${SPIRALCOOL_OPENVDB_MODULE_DIR}")
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
 # OpenCASCADE's config checks the exact version: ask without one, then check the minor.
@@ -39,9 +51,11 @@ if(OpenCASCADE_MAJOR_VERSION LESS 7 OR (OpenCASCADE_MAJOR_VERSION EQUAL 7 AND Op
   message(FATAL_ERROR "OpenCASCADE 7.6 or later is needed, found ${OpenCASCADE_VERSION}")
 endif()
 
+# Floors, each using only those above it in this list (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(bending)
 add_subdirectory(export)
+add_subdirectory(step)
 add_subdirectory(cli)
 add_subdirectory(examples)
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <tuple>
 
-#include "core/axis_quality.h"
+#include "core/surface/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {

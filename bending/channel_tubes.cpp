@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/axis_quality.h"
+#include "core/surface/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {

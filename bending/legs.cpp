@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "bending/arc_fit.h"
-#include "core/axis_quality.h"
+#include "core/surface/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {

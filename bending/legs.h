@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "bending/tube_path.h"
-#include "core/axis_quality.h"
-#include "core/keep_outs.h"
-#include "core/mesh.h"
+#include "core/surface/axis_quality.h"
+#include "core/mold/keep_outs.h"
+#include "core/mesh/mesh.h"
 
 namespace spiralcool {
 

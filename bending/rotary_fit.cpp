@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/axis_quality.h"
+#include "core/surface/axis_quality.h"
 #include "core/errors.h"
 
 namespace spiralcool {

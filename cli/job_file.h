@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/materials.h"
+#include "core/mold/materials.h"
 
 namespace spiralcool::cli {
 

@@ -1,49 +1,57 @@
+# core: meshes, mold design and surface layout, in rooms by stage (docs/architecture.md).
+# Depends on OpenMesh, Eigen, OpenVDB (offset and the embedded parts only), nanoflann; never on
+# OpenCASCADE.
 add_library(spiralcool_core STATIC
   errors.h
-  mesh.h
-  mesh.cpp
-  mesh_io.h
-  mesh_io.cpp
-  shapes.h
-  shapes.cpp
-  boundary_distance.h
-  boundary_distance.cpp
-  contours.h
-  contours.cpp
-  spiral.h
-  spiral.cpp
-  winding_spiral.h
-  winding_spiral.cpp
-  fermat.h
-  fermat.cpp
-  axis_fairing.h
-  axis_fairing.cpp
-  axis_quality.h
-  axis_quality.cpp
   stage_timer.h
-  surface_pipeline.h
-  surface_pipeline.cpp
-  submesh.h
-  submesh.cpp
   union_find.h
-  decomposition.h
-  decomposition.cpp
-  materials.h
-  materials.cpp
-  design_rules.h
-  design_rules.cpp
-  offset_surface.h
-  offset_surface.cpp
-  parts.h
-  parts.cpp
-  mold_halves.h
-  mold_halves.cpp
-  part_pipeline.h
-  part_pipeline.cpp
-  keep_outs.h
-  keep_outs.cpp
+  # mesh/: the mesh type, readers and validation, submeshes
+  mesh/mesh.h
+  mesh/mesh.cpp
+  mesh/mesh_io.h
+  mesh/mesh_io.cpp
+  mesh/submesh.h
+  mesh/submesh.cpp
+  # mold/: materials, design rules, offset, mold halves, keep-outs, the part pipeline
+  mold/materials.h
+  mold/materials.cpp
+  mold/design_rules.h
+  mold/design_rules.cpp
+  mold/offset_surface.h
+  mold/offset_surface.cpp
+  mold/mold_halves.h
+  mold/mold_halves.cpp
+  mold/keep_outs.h
+  mold/keep_outs.cpp
+  mold/part_pipeline.h
+  mold/part_pipeline.cpp
+  # surface/: boundary distance, contours, decomposition, spirals, fairing, axis measures
+  surface/boundary_distance.h
+  surface/boundary_distance.cpp
+  surface/contours.h
+  surface/contours.cpp
+  surface/decomposition.h
+  surface/decomposition.cpp
+  surface/spiral.h
+  surface/spiral.cpp
+  surface/winding_spiral.h
+  surface/winding_spiral.cpp
+  surface/fermat.h
+  surface/fermat.cpp
+  surface/axis_fairing.h
+  surface/axis_fairing.cpp
+  surface/axis_quality.h
+  surface/axis_quality.cpp
+  surface/surface_pipeline.h
+  surface/surface_pipeline.cpp
+  # samples/: the embedded parts and generated test shapes
+  samples/parts.h
+  samples/parts.cpp
+  samples/shapes.h
+  samples/shapes.cpp
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE OpenVDB::openvdb TBB::tbb)
+target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore
+  PRIVATE OpenVDB::openvdb TBB::tbb nanoflann::nanoflann)
 target_compile_definitions(spiralcool_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(spiralcool_core PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/boundary_distance.h"
-#include "core/shapes.h"
+#include "core/surface/boundary_distance.h"
+#include "core/samples/shapes.h"
 
 int main() {
   using namespace spiralcool;

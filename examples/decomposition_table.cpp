@@ -6,8 +6,8 @@
 #include <cstring>
 #include <string>
 
-#include "core/shapes.h"
-#include "core/surface_pipeline.h"
+#include "core/samples/shapes.h"
+#include "core/surface/surface_pipeline.h"
 
 int main(int argc, char** argv) {
   using namespace spiralcool;

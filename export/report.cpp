@@ -1,6 +1,6 @@
 #include "export/report.h"
 
-#include "core/contours.h"
+#include "core/surface/contours.h"
 
 namespace spiralcool {
 

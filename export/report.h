@@ -9,9 +9,9 @@
 
 #include "bending/legs.h"
 #include "bending/tube_design.h"
-#include "core/mesh_io.h"
-#include "core/part_pipeline.h"
-#include "core/surface_pipeline.h"
+#include "core/mesh/mesh_io.h"
+#include "core/mold/part_pipeline.h"
+#include "core/surface/surface_pipeline.h"
 
 namespace spiralcool {
 

@@ -8,8 +8,8 @@
 
 #include "bending/machine_table.h"
 #include "bending/tube_path.h"
-#include "core/mesh.h"
-#include "core/surface_pipeline.h"
+#include "core/mesh/mesh.h"
+#include "core/surface/surface_pipeline.h"
 
 namespace spiralcool {
 

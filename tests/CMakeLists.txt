@@ -1,25 +1,54 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per floor; each test file mirrors the library file it tests.
+# One test program per floor; each test file mirrors the library file it tests
+# (core/surface/spiral.cpp → tests/core/surface/spiral_test.cpp).
 add_executable(core_tests
-  core/mesh_test.cpp
-  core/mesh_io_test.cpp
-  core/boundary_distance_test.cpp
-  core/contours_test.cpp
-  core/spiral_test.cpp
-  core/winding_spiral_test.cpp
-  core/fermat_test.cpp
-  core/decomposition_test.cpp
-  core/design_rules_test.cpp
-  core/part_pipeline_test.cpp
-  core/keep_outs_test.cpp
-  core/surface_pipeline_test.cpp
-  core/axis_fairing_test.cpp
+  core/mesh/mesh_test.cpp
+  core/mesh/mesh_io_test.cpp
+  core/mold/design_rules_test.cpp
+  core/mold/keep_outs_test.cpp
+  core/mold/part_pipeline_test.cpp
+  core/surface/boundary_distance_test.cpp
+  core/surface/contours_test.cpp
+  core/surface/decomposition_test.cpp
+  core/surface/spiral_test.cpp
+  core/surface/winding_spiral_test.cpp
+  core/surface/fermat_test.cpp
+  core/surface/axis_fairing_test.cpp
+  core/surface/surface_pipeline_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(bending_tests
+  bending/tube_path_test.cpp
+  bending/arc_fit_test.cpp
+  bending/rotary_fit_test.cpp
+  bending/legs_test.cpp
+)
+target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
+target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
+
+# The STEP fixtures are written with OpenCASCADE itself (tests/step/step_fixtures.h).
+set(SPIRALCOOL_TEST_OCCT TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
+
+add_executable(step_tests step/step_part_test.cpp)
+target_link_libraries(step_tests PRIVATE spiralcool_step GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
+target_include_directories(step_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(step_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(step_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
+  GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
+target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")
+target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+add_dependencies(cli_tests spiralcool)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 if(SPIRALCOOL_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -28,25 +57,3 @@ if(SPIRALCOOL_BENCHMARKS)
   add_executable(bending_bench bench/bending_bench.cpp)
   target_link_libraries(bending_bench PRIVATE spiralcool_bending benchmark::benchmark)
 endif()
-
-add_executable(bending_tests bending/tube_path_test.cpp bending/arc_fit_test.cpp
-  bending/rotary_fit_test.cpp bending/legs_test.cpp)
-target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
-target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
-gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
-
-add_executable(export_tests export/step_part_test.cpp)
-target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main TKPrim TKSTEP TKXSBase
-  TKTopAlgo TKBRep TKernel)
-target_include_directories(export_tests PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
-gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
-
-add_executable(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json GTest::gtest_main
-  TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
-target_include_directories(cli_tests PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")
-target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
-add_dependencies(cli_tests spiralcool)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

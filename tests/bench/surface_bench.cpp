@@ -4,12 +4,12 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include "core/boundary_distance.h"
-#include "core/contours.h"
-#include "core/decomposition.h"
-#include "core/shapes.h"
-#include "core/spiral.h"
-#include "core/surface_pipeline.h"
+#include "core/surface/boundary_distance.h"
+#include "core/surface/contours.h"
+#include "core/surface/decomposition.h"
+#include "core/samples/shapes.h"
+#include "core/surface/spiral.h"
+#include "core/surface/surface_pipeline.h"
 
 using namespace spiralcool;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace spiralcool::test {
 

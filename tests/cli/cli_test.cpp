@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "bending/tube_path.h"
-#include "core/shapes.h"
-#include "tests/step_fixtures.h"
+#include "core/samples/shapes.h"
+#include "tests/step/step_fixtures.h"
 
 namespace fs = std::filesystem;
 using namespace spiralcool;

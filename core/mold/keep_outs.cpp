@@ -1,0 +1,63 @@
+#include "core/mold/keep_outs.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/mesh/submesh.h"
+
+namespace spiralcool {
+
+double distance_to_keep_out(const KeepOut& z, const Vec3& p) {
+  if (z.kind == KeepOut::Kind::kBox) {
+    const Vec3 d = (z.lo - p).cwiseMax(p - z.hi).cwiseMax(0.0);
+    return d.norm();
+  }
+  const Vec3 u = z.direction.normalized();
+  const double t = std::max(0.0, (p - z.at).dot(u));  // the half-line starts at `at`
+  return std::max(0.0, (p - (z.at + t * u)).norm() - 0.5 * z.diameter_mm);
+}
+
+KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
+                         double tube_radius_mm) {
+  for (const KeepOut& z : zones) {
+    if (z.kind == KeepOut::Kind::kCylinder) {
+      if (!(z.direction.norm() > 0)) throw InputError(z.name + ": direction must not be zero");
+      if (!(z.diameter_mm > 0)) throw InputError(z.name + ": diameter must be > 0");
+    } else if (!(z.lo.array() < z.hi.array()).all()) {
+      throw InputError(z.name + ": each box minimum must be below its maximum");
+    }
+    if (!(z.clearance_mm >= 0)) throw InputError(z.name + ": clearance must not be negative");
+  }
+  KeepOutCut r;
+  r.faces_per_zone.assign(zones.size(), 0);
+  std::vector<int> keep;
+  for (auto f : surface.faces()) {
+    const auto c = face_points(surface, f);
+    // Distance is 1-Lipschitz: a point of the face lies within its longest edge of a corner.
+    const double size =
+        std::max({(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()});
+    bool removed = false;
+    for (size_t k = 0; k < zones.size(); ++k) {
+      const double reach = zones[k].clearance_mm + tube_radius_mm + size;
+      bool hit = false;
+      for (const Vec3& p : c) hit = hit || distance_to_keep_out(zones[k], p) < reach;
+      if (hit) {
+        ++r.faces_per_zone[k];
+        removed = true;
+      }
+    }
+    if (removed) {
+      ++r.removed_faces;
+      r.removed_area_mm2 += 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm();
+    } else {
+      keep.push_back(f.idx());
+    }
+  }
+  Submesh sub = extract_submesh(surface, keep);
+  r.mesh = std::move(sub.mesh);
+  r.source_face = std::move(sub.parent_face);
+  return r;
+}
+
+}  // namespace spiralcool

@@ -1,0 +1,46 @@
+#pragma once
+/// \file keep_outs.h
+/// Keep-out zones cut out of a working surface before its boundary-distance map, so that channels
+/// avoid them by construction (the open limit the paper names in §5.3): ejector pins and other
+/// cylinders (a half-line with a diameter), and boxes. A face goes when it comes within the zone
+/// grown by its clearance, the tube's outer radius and the face's own size: every point left then
+/// keeps the tube's outer wall out of the zone, and the spiral's margin keeps the axis farther
+/// still.
+
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace spiralcool {
+
+struct KeepOut {
+  enum class Kind { kCylinder, kBox };
+  Kind kind = Kind::kCylinder;
+  std::string name;  ///< "ejector pin 1", "keep-out 2", as reported
+  /// Cylinder: the half-line from `at` along `direction` (need not be unit), radius diameter / 2.
+  Vec3 at = Vec3::Zero(), direction = -Vec3::UnitZ();
+  double diameter_mm = 0;
+  /// Box: [lo, hi].
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double clearance_mm = 0;
+};
+
+struct KeepOutCut {
+  Mesh mesh;                     ///< the surface without the faces in any zone
+  std::vector<int> source_face;  ///< face of the input each face came from
+  int removed_faces = 0;
+  double removed_area_mm2 = 0;
+  std::vector<int> faces_per_zone;  ///< faces each zone removed (a face may count for several)
+};
+
+/// Distance (mm) from p to the zone itself (0 inside), without clearance.
+double distance_to_keep_out(const KeepOut& zone, const Vec3& p);
+
+/// Cuts the zones out of the surface; tube_radius_mm is the tube's outer radius.
+/// \throw InputError for a cylinder with a zero direction or a non-positive diameter, or a box
+/// whose minimum is not below its maximum.
+KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
+                         double tube_radius_mm);
+
+}  // namespace spiralcool

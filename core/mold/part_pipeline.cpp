@@ -1,0 +1,146 @@
+#include "core/mold/part_pipeline.h"
+
+#include <tbb/parallel_for.h>
+
+#include "core/errors.h"
+#include "core/stage_timer.h"
+#include "core/mesh/submesh.h"
+#include "core/union_find.h"
+
+namespace spiralcool {
+
+namespace {
+
+/// The connected pieces of a mesh (across edges), largest first, each as a mesh of its own.
+std::vector<Mesh> pieces_of(const Mesh& m) {
+  UnionFind uf(m.n_faces());
+  for (auto e : m.edges()) {
+    if (m.is_boundary(e)) continue;
+    uf.unite(m.face_handle(m.halfedge_handle(e, 0)).idx(),
+             m.face_handle(m.halfedge_handle(e, 1)).idx());
+  }
+  std::map<int, std::vector<int>> by_root;
+  for (auto f : m.faces()) by_root[uf.find(f.idx())].push_back(f.idx());
+  std::vector<Mesh> out;
+  for (auto& [root, faces] : by_root) out.push_back(extract_submesh(m, faces).mesh);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Mesh& a, const Mesh& b) { return surface_area(a) > surface_area(b); });
+  return out;
+}
+
+}  // namespace
+
+PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
+  if (part.n_faces() == 0) throw InputError("the part has no faces");
+  PartDesign d;
+  StageTimer timer(d.timing_ms);
+  d.rules = design_rules(o.rules);
+  const double W = d.rules.pitch_mm, lm = d.rules.depth_mm;
+  const double size = bounding_box_diagonal(part);
+  if (!(size > W))
+    throw InputError("the part (bounding-box diagonal " + std::to_string(size) +
+                     " mm) is smaller than one channel pitch (" + std::to_string(W) + " mm)");
+  const double draw_len = o.halves.draw.norm();
+  if (!(draw_len > 0) || !std::isfinite(draw_len))
+    throw InputError("draw_direction: must be a non-zero vector of finite numbers");
+  if (o.halves.block) {
+    d.block = *o.halves.block;
+    for (auto v : part.vertices())
+      for (int i = 0; i < 3; ++i)
+        if (!(part.point(v)[i] >= d.block[i] && part.point(v)[i] <= d.block[i + 3]))
+          throw InputError("the mold block does not hold the part (a part vertex lies outside it)");
+  } else {
+    Vec3 lo = part.point(*part.vertices_begin()), hi = lo;
+    for (auto v : part.vertices()) {
+      lo = lo.cwiseMin(part.point(v));
+      hi = hi.cwiseMax(part.point(v));
+    }
+    for (int i = 0; i < 3; ++i) {
+      d.block[i] = lo[i] - o.block_margin_mm;
+      d.block[i + 3] = hi[i] + o.block_margin_mm;
+    }
+  }
+  for (const KeepOut& z : o.keep_outs) {
+    const Vec3 p = z.kind == KeepOut::Kind::kCylinder ? z.at : Vec3(0.5 * (z.lo + z.hi));
+    for (int i = 0; i < 3; ++i)
+      if (!(p[i] >= d.block[i] && p[i] <= d.block[i + 3]))
+        throw InputError(z.name + " at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                         ", " + std::to_string(p.z()) + ") lies outside the mold block");
+  }
+  d.part_area_mm2 = surface_area(part);
+  timer.lap("design_rules");
+
+  OffsetOptions oo;
+  oo.distance_mm = lm;
+  oo.voxel_mm = std::min(o.edge_pitches * W, 0.5 * lm);
+  OffsetResult off = offset_surface(part, oo);
+  d.part_closed = off.signed_distance;
+  d.offset_faces = off.mesh.n_faces();
+  d.offset_voxels = off.active_voxels;
+  timer.lap("offset");
+
+  MoldHalvesOptions ho = o.halves;
+  ho.block = d.block;
+  if (ho.parting_clearance_mm < 0) ho.parting_clearance_mm = o.parting_clearance_pitches * W;
+  d.halves = split_mold_halves(off.mesh, part, ho);
+  timer.lap("mold_halves");
+
+  SurfacePipelineOptions so = o.surface;
+  so.spiral.pitch_mm = W;
+  std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
+  std::vector<WorkingSurface> candidates;
+  for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
+    if (!o.keep_outs.empty()) {
+      KeepOutCut cut = cut_keep_outs(half->mesh, o.keep_outs, o.tube_radius_mm);
+      d.keep_out_faces += cut.removed_faces;
+      d.keep_out_area_mm2 += cut.removed_area_mm2;
+      half->mesh = std::move(cut.mesh);
+    }
+    for (Mesh& piece : pieces_of(half->mesh)) {
+      WorkingSurface s;
+      s.half = half->name;
+      s.mesh = std::move(piece);
+      candidates.push_back(std::move(s));
+    }
+    half->mesh = Mesh();
+  }
+  // The pieces are designed independently, so side by side: each result goes to its own slot,
+  // and everything that depends on the order (names, channel numbers) follows in order.
+  tbb::parallel_for(size_t(0), candidates.size(), [&](size_t i) {
+    candidates[i].design = design_surface(candidates[i].mesh, so);
+  });
+  int kept = 0;
+  std::string last_half;
+  for (WorkingSurface& s : candidates) {
+    if (s.half != last_half) kept = 0, last_half = s.half;
+    const double margin = so.spiral.margin_mm < 0 ? 0.5 * W : so.spiral.margin_mm;
+    if (s.design.channels.empty() && s.design.bdm.max_distance < margin) {
+      // A strip nowhere wider than the margin (the rim's underside, say): no working surface.
+      ++d.narrow_pieces;
+      d.narrow_piece_area_mm2 += s.design.area_mm2;
+      continue;
+    }
+    s.name = kept == 0 ? s.half : s.half + "-" + std::to_string(kept + 1);
+    ++kept;
+    int& n = channels_in_half[s.half];
+    // Channel ids of the contract: the half, then a number running over the half's pieces; the
+    // surface's own checks and outcomes are renamed with them.
+    std::map<std::string, std::string> rename;
+    for (ChannelAxis& c : s.design.channels) {
+      const std::string id = s.half + "-" + std::to_string(++n);
+      rename[c.id] = id;
+      c.id = id;
+      d.channels.push_back(c);
+      d.channel_surface.push_back(s.name);
+    }
+    for (auto& out : s.design.outcomes)
+      if (!out.channel.empty()) out.channel = rename[out.channel];
+    for (auto& check : s.design.checks)
+      if (!check.channel.empty()) check.channel = rename[check.channel];
+    d.surfaces.push_back(std::move(s));
+  }
+  timer.lap("surfaces");
+  return d;
+}
+
+}  // namespace spiralcool

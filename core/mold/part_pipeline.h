@@ -1,0 +1,67 @@
+#pragma once
+/// \file part_pipeline.h
+/// The first half of `spiralcool run`, from a part to channel axes: design rules (depth l_m and
+/// pitch W), the offset surface at l_m, its split into the cavity and core working surfaces, and
+/// on every connected piece of each the surface stages (BDM, decomposition, spirals). The CLI reads
+/// the job and writes files; everything between lives here.
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/mold/design_rules.h"
+#include "core/mold/keep_outs.h"
+#include "core/mesh/mesh.h"
+#include "core/mold/mold_halves.h"
+#include "core/mold/offset_surface.h"
+#include "core/surface/surface_pipeline.h"
+
+namespace spiralcool {
+
+struct PartPipelineOptions {
+  DesignRuleOptions rules;      ///< materials, wall, cycle, bore; depth and pitch if given
+  MoldHalvesOptions halves;     ///< draw direction, parting plane, block
+  double edge_pitches = 0.125;  ///< working-surface edge length (voxel size) in pitches: W/8
+  /// Parting clearance in pitches, used when halves.parting_clearance_mm is negative.
+  double parting_clearance_pitches = 0.5;
+  SurfacePipelineOptions surface;  ///< pattern, linking, margin, min radius (pitch from the rules)
+  /// Mould block margin round the part (mm), used when halves.block is not given.
+  double block_margin_mm = 40.0;
+  std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones, cut out of both halves
+  double tube_radius_mm = 6.0;     ///< outer radius of the tube (OD / 2)
+};
+
+/// One connected working surface: a piece of a mould half, with its design.
+struct WorkingSurface {
+  std::string name;  ///< "cavity", "core", or "core-2" … for a half's further pieces
+  std::string half;  ///< "cavity" or "core"
+  Mesh mesh;
+  SurfaceDesign design;
+};
+
+struct PartDesign {
+  DesignRules rules;
+  bool part_closed = true;  ///< closed (signed offset) or an open shell (unsigned)
+  double part_area_mm2 = 0;
+  size_t offset_faces = 0;
+  size_t offset_voxels = 0;
+  MoldHalvesResult halves;        ///< figures only: the meshes are moved into `surfaces`
+  std::array<double, 6> block{};  ///< the mould block used (given, or the part's box + margin)
+  int keep_out_faces = 0;         ///< faces cut out by keep-out zones, over both halves
+  double keep_out_area_mm2 = 0;
+  int narrow_pieces = 0;  ///< pieces of a half nowhere wider than the margin: no surface
+  double narrow_piece_area_mm2 = 0;
+  std::vector<WorkingSurface> surfaces;
+  /// Every channel of every surface, ids "cavity-1", "cavity-2", "core-1" … in surface order.
+  std::vector<ChannelAxis> channels;
+  std::vector<std::string> channel_surface;  ///< name of the surface each channel lies on
+  std::map<std::string, double> timing_ms;
+};
+
+/// \throw InputError for a part without faces, a part smaller than one pitch, a zero draw
+/// direction, a block that does not hold the part, and invalid design-rule inputs; DesignError as
+/// design_rules() and offset_surface().
+PartDesign design_part(const Mesh& part, const PartPipelineOptions& options);
+
+}  // namespace spiralcool

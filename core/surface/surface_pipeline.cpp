@@ -1,0 +1,227 @@
+#include "core/surface/surface_pipeline.h"
+
+#include <memory>
+
+#include "core/errors.h"
+#include "core/surface/fermat.h"
+#include "core/stage_timer.h"
+
+namespace spiralcool {
+
+const char* to_string(SpiralEnd end) {
+  switch (end) {
+    case SpiralEnd::kNoContour:
+      return "surface narrower than the margin";
+    case SpiralEnd::kInnermostContour:
+      return "innermost contour";
+    case SpiralEnd::kPeak:
+      return "peak";
+    case SpiralEnd::kFermatCentre:
+      return "s-turn";
+    case SpiralEnd::kMinRadius:
+      return "minimum radius";
+  }
+  return "?";
+}
+
+namespace {
+/// The fields a spiral and a Fermat double spiral share, copied into a channel axis.
+template <class Result>
+ChannelAxis axis_from(const Result& r) {
+  ChannelAxis c;
+  c.points = positions(r.points);
+  c.bdm = r.bdm;
+  c.length_mm = r.length_mm;
+  c.end_value_mm = r.end_value_mm;
+  c.area_inside_mm2 = r.area_inside_mm2;
+  c.drag_failures = r.drag_failures;
+  return c;
+}
+}  // namespace
+
+SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
+  const double W = o.spiral.pitch_mm;
+  if (!(W > 0)) throw InputError("--pitch: " + std::to_string(W) + " mm; the pitch must be > 0");
+  const double margin = o.spiral.margin_mm < 0 ? 0.5 * W : o.spiral.margin_mm;
+  SurfaceDesign d;
+  StageTimer timer(d.timing_ms);
+  d.area_mm2 = surface_area(mesh);
+
+  BoundaryDistanceOptions bo;
+  bo.refine = o.refine;
+  d.bdm = boundary_distance(mesh, bo);
+  if (!d.bdm.has_boundary)
+    throw InputError("the surface is closed (no boundary loop); a working surface must be open");
+  timer.lap("boundary_distance");
+
+  DecompositionOptions dopt;
+  dopt.omega_mm = W;
+  dopt.offset_mm = margin;
+  dopt.refine = o.refine;
+  dopt.max_depth = o.max_depth;
+  dopt.max_regions = o.max_regions;
+  dopt.surface_bdm = &d.bdm.distance;
+  d.decomposition = decompose(mesh, dopt);
+  timer.lap("decomposition");
+
+  CoverageOptions region_coverage;
+  region_coverage.radius_mm = o.coverage_radius * W;
+  region_coverage.min_boundary_mm = 0.5 * W;
+  region_coverage.resolution_mm = W / 6.0;  // enough to rank candidates
+  d.face_region.assign(mesh.n_faces(), 0);
+  for (const Region& region : d.decomposition.regions) {
+    RegionOutcome out;
+    out.region = region.id;
+    if (!region.omega_simple) {
+      out.status = "not omega-simple";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
+    }
+    // Every candidate is made bendable first — no stretch tighter than the minimum radius — and
+    // then measured alike: spacing, crossings and its region's coverage.
+    std::unique_ptr<ClosestPointQuery> on_region;
+    auto measure = [&](ChannelAxis a, const char* linking) {
+      a.linking = linking;
+      if (o.spiral.min_radius_mm > 0) {
+        if (!on_region) on_region = std::make_unique<ClosestPointQuery>(region.mesh.mesh);
+        FairingOptions fo;
+        fo.min_radius_mm = o.spiral.min_radius_mm;
+        FairingResult f = fair_axis(region.mesh.mesh, region.bdm, *on_region, a.points, fo);
+        if (f.changed) {
+          a.faired = true;
+          a.points = std::move(f.points);
+          a.bdm = std::move(f.bdm);
+          a.fairing_shift_mm = f.max_shift_mm;
+          a.fairing_shift_at = f.max_shift_at;
+          a.fairing_cut_mm = f.cut_length_mm;
+          a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
+          if (f.cut) a.end = SpiralEnd::kMinRadius;
+          a.length_mm = polyline_length(a.points);
+        }
+      }
+      a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
+      a.turn_gap_mm = min_turn_gap(a.points, 3.0 * W);
+      const auto spacing = neighbour_spacing(a.points, a.bdm, W);
+      a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
+      a.neighbour_share = neighbour_share(a.points, spacing);
+      a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+      a.coverage_share =
+          coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
+      return a;
+    };
+    // The candidate farthest from failing its worse target (spacing or coverage) wins; a failed
+    // drag or trace, or an axis crossing itself, disqualifies.
+    auto score = [&](const ChannelAxis& a) {
+      const double margin =
+          std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
+      const bool crowded = o.min_turn_gap_mm > 0 && a.turn_gap_mm < o.min_turn_gap_mm;
+      return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 || crowded ? 2.0 : 0.0);
+    };
+    std::vector<ChannelAxis> found;
+    if (o.pattern == Pattern::kFermat) {
+      auto add = [&](const FermatResult& f, const char* linking) {
+        if (!f.made()) return;
+        ChannelAxis a = axis_from(f);
+        a.turns = f.turns;
+        a.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
+        a.end = SpiralEnd::kFermatCentre;
+        found.push_back(measure(std::move(a), linking));
+      };
+      if (o.linking != Linking::kWinding)
+        add(fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, drag");
+      if (o.linking != Linking::kDrag)
+        add(winding_fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, winding");
+    } else {
+      auto add = [&](const SpiralResult& s, const char* linking) {
+        ChannelAxis a = axis_from(s);
+        a.turns = s.turns();
+        a.min_turn_radius_mm = s.min_turn_radius_mm;
+        a.end = s.end;
+        found.push_back(measure(std::move(a), linking));
+      };
+      if (o.linking != Linking::kWinding) {
+        const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
+        if (!s.points.empty() && s.turns() > 0) add(s, "drag");
+      }
+      // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
+      // for a channel, whichever linking lays it.
+      const bool room = o.linking == Linking::kWinding || !found.empty();
+      // The winding field is tried only where §3's spiral misses a target: on round regions it
+      // rarely does better, and its solve costs more than the whole spiral.
+      const bool drag_passes = !found.empty() && score(found[0]) >= 0;
+      if (o.linking != Linking::kDrag && room && !drag_passes) {
+        // Even climb and lane change share their matrix: one factorisation for both.
+        WindingFieldOptions wo;
+        wo.plateau_mm = 0.25 * W;
+        std::vector<WindingField> fields =
+            winding_fields(region.mesh.mesh, region.bdm, wo, {0.0, 3.0 * W});
+        wo.fix_boundary = false;
+        fields.push_back(winding_field(region.mesh.mesh, region.bdm, wo));
+        const char* names[] = {"winding, even climb", "winding, lane change",
+                               "winding, free boundary"};
+        for (size_t k = 0; k < fields.size(); ++k) {
+          const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, fields[k], o.spiral);
+          if (s.turns() > 0 && s.length_mm > 2.0 * W) add(s, names[k]);
+        }
+      }
+    }
+    const bool made = !found.empty();
+    ChannelAxis c;
+    if (made) {
+      c = found[0];
+      for (const auto& a : found)
+        if (score(a) > score(c)) c = a;
+    }
+    if (!made) {
+      out.status = "too small";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
+    }
+    c.id = std::to_string(d.channels.size() + 1);
+    c.region = region.id;
+    out.channel = c.id;
+    out.status = "channel";
+    out.uncovered_area_mm2 = c.area_inside_mm2;
+    for (int f : region.faces) d.face_region[f] = region.id;
+    d.channels.push_back(std::move(c));
+    d.outcomes.push_back(out);
+  }
+  timer.lap("spiral");
+
+  CoverageOptions co;
+  co.radius_mm = o.coverage_radius * W;
+  co.min_boundary_mm = 0.5 * W;
+  co.resolution_mm = W / 10.0;
+  std::vector<std::vector<Vec3>> axes;
+  for (const auto& c : d.channels) axes.push_back(c.points);
+  d.coverage = coverage(mesh, d.bdm.distance, axes, co);
+
+  auto check = [&](std::string name, double value, double limit, bool at_least,
+                   std::string channel) {
+    Check c{std::move(name),
+            value,
+            limit,
+            at_least ? ">=" : "<=",
+            at_least ? value >= limit : value <= limit,
+            std::move(channel)};
+    d.checks.push_back(std::move(c));
+  };
+  int not_simple = 0;
+  for (const auto& r : d.decomposition.regions) not_simple += !r.omega_simple;
+  check("regions_not_omega_simple", not_simple, 0, false, "");
+  for (const auto& c : d.channels) {
+    // Spacing between neighbouring turns needs two turns at least.
+    if (c.turns >= 2) check("turn_spacing", c.spacing_share, o.spacing_min_share, true, c.id);
+    // A crossing shows as a zero distance between segments that share no point.
+    check("self_distance_mm", c.min_self_distance_mm, 1e-3, true, c.id);
+    check("drag_failures", c.drag_failures, 0, false, c.id);
+    if (o.min_turn_gap_mm > 0) check("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm, true, c.id);
+  }
+  check("coverage", d.coverage.share(), o.min_coverage, true, "");
+  timer.lap("checks");
+  return d;
+}
+
+}  // namespace spiralcool

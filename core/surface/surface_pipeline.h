@@ -1,0 +1,119 @@
+#pragma once
+/// \file surface_pipeline.h
+/// The stages that run on one working surface, strung together: boundary-distance map,
+/// decomposition into ω-simple regions (holes cut open), one spiral per region, and the measures of
+/// the result. `spiralcool spiral` and later
+/// `spiralcool run` call this once per surface; the CLI only reads options and writes files.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/surface/axis_fairing.h"
+#include "core/surface/axis_quality.h"
+#include "core/surface/boundary_distance.h"
+#include "core/surface/contours.h"
+#include "core/surface/decomposition.h"
+#include "core/mesh/mesh.h"
+#include "core/surface/spiral.h"
+#include "core/surface/winding_spiral.h"
+
+namespace spiralcool {
+
+/// The channel laid in each region.
+enum class Pattern {
+  kSpiral,  ///< one spiral from the boundary in (paper §3)
+  kFermat,  ///< in–out double spiral, both ends on the region's outermost contour
+};
+
+/// How a spiral's turns are laid between the contours.
+enum class Linking {
+  kDrag,     ///< §3.2: arc-length fractions of each contour, dragged across (spiral())
+  kWinding,  ///< level set of u − W·θ, θ a winding field (winding_spiral())
+  kBest,     ///< both, per region; the one with the better spacing share is kept
+};
+
+struct SurfacePipelineOptions {
+  Pattern pattern = Pattern::kSpiral;
+  Linking linking = Linking::kBest;
+  int refine = 3;                   ///< k of the BDM graph
+  int max_depth = 16;               ///< decomposition bound: generations of splitting
+  int max_regions = 512;            ///< decomposition bound: regions
+  SpiralOptions spiral;             ///< pitch, margin, minimum radius
+  double coverage_radius = 0.6;     ///< covered within this many pitches of an axis
+  double spacing_tolerance = 0.1;   ///< spacing check: within pitch·(1 ± this)…
+  double spacing_min_share = 0.95;  ///< …over at least this share of the length
+  double min_coverage = 0.9;        ///< coverage check: share of the area with BDM > W/2
+  /// Centre lines of neighbouring turns at least this far apart (tube OD + gap; 0: not checked):
+  /// a candidate that comes closer is passed over, and the check `turn_gap_mm` reports it.
+  double min_turn_gap_mm = 0;
+};
+
+/// One channel axis on the surface.
+struct ChannelAxis {
+  std::string id;            ///< "1", "2", … on a bare surface
+  int region = 1;            ///< region id (from 1) on its surface
+  std::vector<Vec3> points;  ///< inlet first (mm)
+  std::vector<double> bdm;   ///< BDM value at each point (mm)
+  double length_mm = 0;
+  int turns = 0;
+  double min_turn_radius_mm = 0;
+  double end_value_mm = 0;     ///< BDM where the spiral ends
+  double area_inside_mm2 = 0;  ///< area inside the last turn, left without channel
+  SpiralEnd end = SpiralEnd::kNoContour;
+  double spacing_share = 0;    ///< of the length with a neighbouring turn: share within tolerance
+  double neighbour_share = 0;  ///< share of the length that has a neighbouring turn         ///<
+                               ///< share of the length with neighbour spacing within tolerance
+  double min_self_distance_mm = 0;  ///< smallest distance between non-adjacent segments
+  std::string linking;  ///< how its turns were laid: "drag", "winding, fixed boundary", "winding,
+                        ///< free boundary", "fermat"
+  double coverage_share = 0;  ///< of its region (own BDM > W/2): share within 0.6·W of the axis
+  int drag_failures = 0;
+  bool faired = false;          ///< moved to stay above the minimum radius (axis_fairing.h)
+  double fairing_shift_mm = 0;  ///< largest move of a point from the spiral as laid
+  Vec3 fairing_shift_at = Vec3::Zero();
+  double fairing_cut_mm = 0;        ///< length dropped at the outlet end: no bendable way through
+  double fairing_cut_inlet_mm = 0;  ///< and at the inlet end
+  double tightest_radius_mm = 0;    ///< tightest circle through points 4 mm either side, as written
+  double turn_gap_mm = 0;           ///< closest approach of neighbouring turns (min_turn_gap)
+};
+
+/// One verified property of the design, as listed in report.json's `checks`.
+struct Check {
+  std::string name;     ///< e.g. "regions_not_omega_simple", "turn_spacing", "coverage"
+  double value = 0;     ///< what was measured
+  double limit = 0;     ///< the bound it is held to
+  std::string compare;  ///< ">=" or "<=": how value must relate to limit
+  bool pass = true;
+  std::string channel;  ///< the channel it applies to, empty for the whole surface
+};
+
+/// What became of one region of the decomposition.
+struct RegionOutcome {
+  int region = 0;                 ///< id, as in DecompositionResult::regions
+  std::string channel;            ///< its channel's id, empty when it has none
+  std::string status;             ///< "channel", "too small" (no turn fits), "not omega-simple"
+  double uncovered_area_mm2 = 0;  ///< inside the last turn, or the whole region without channel
+};
+
+struct SurfaceDesign {
+  BoundaryDistanceResult bdm;           ///< of the whole surface, from its own boundary
+  DecompositionResult decomposition;    ///< regions, each with its own mesh and BDM
+  std::vector<RegionOutcome> outcomes;  ///< per region, in region order
+  std::vector<int> face_region;  ///< per face: region id from 1, 0 = no channel covers its region
+  std::vector<ChannelAxis> channels;
+  CoverageResult coverage;  ///< area with BDM > W/2 within coverage_radius·W of an axis
+  double area_mm2 = 0;
+  std::vector<Check> checks;                ///< every check, in a fixed order
+  std::map<std::string, double> timing_ms;  ///< wall time per stage
+};
+
+/// Runs the surface stages: every region of the decomposition gets one spiral, unless no turn fits
+/// in it (reported with its area) or it could not be made ω-simple within the bounds.
+/// \throw InputError for a closed surface or invalid options.
+SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& options);
+
+/// Text for a SpiralEnd, as written in reports.
+const char* to_string(SpiralEnd end);
+
+}  // namespace spiralcool

@@ -1,0 +1,25 @@
+#pragma once
+/// \file step_part.h
+/// STEP parts: read with OpenCASCADE, tessellated with BRepMesh into the mesh type of core, through
+/// the same validation and repairs as a mesh file. OpenCASCADE's headers stay in step_part.cpp.
+
+#include <string>
+
+#include "core/mesh/mesh_io.h"
+
+namespace spiralcool {
+
+struct StepReadOptions {
+  double deflection_mm = 0.1;  ///< BRepMesh linear deflection (chord height), mm
+  double angle_deg = 20.0;     ///< BRepMesh angular deflection
+};
+
+/// True for a path ending in .step or .stp (any case).
+bool is_step_path(const std::string& path);
+
+/// Reads the solids of a STEP file as one closed mesh (millimetres). The result's format is "step".
+/// \throw InputError when the file cannot be read as STEP, holds no solid, or tessellates to no
+/// triangle; the message names the file.
+MeshReadResult read_step_part(const std::string& path, const StepReadOptions& options = {});
+
+}  // namespace spiralcool

@@ -1,0 +1,63 @@
+#include "core/mold/keep_outs.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/samples/shapes.h"
+
+using namespace spiralcool;
+
+TEST(KeepOuts, BoxAndCylinderLeaveNoPointWithinTheirReach) {
+  // A flat plate with a box keep-out through its middle and a cylinder standing on it: every point
+  // of every face left lies at least clearance + tube radius from each zone.
+  const Mesh plate = make_square(200.0, {2.5, 0.25, 3});
+  KeepOut box;
+  box.kind = KeepOut::Kind::kBox;
+  box.name = "keep-out 1";
+  box.lo = Vec3(40, 80, -5);
+  box.hi = Vec3(70, 120, 5);
+  box.clearance_mm = 2;
+  KeepOut cyl;
+  cyl.name = "keep-out 2";
+  cyl.at = Vec3(150, 150, 0);
+  cyl.direction = Vec3(0, 0, 1);
+  cyl.diameter_mm = 10;
+  cyl.clearance_mm = 3;
+  const double tube_radius = 6;
+  const KeepOutCut cut = cut_keep_outs(plate, {box, cyl}, tube_radius);
+  EXPECT_GT(cut.faces_per_zone[0], 0);
+  EXPECT_GT(cut.faces_per_zone[1], 0);
+  EXPECT_EQ(static_cast<size_t>(cut.removed_faces) + cut.mesh.n_faces(), plate.n_faces());
+  for (auto f : cut.mesh.faces()) {
+    const auto c = face_points(cut.mesh, f);
+    // Corners and centre: distance is 1-Lipschitz, so these stand for the face.
+    for (const Vec3& p : {c[0], c[1], c[2], Vec3((c[0] + c[1] + c[2]) / 3)}) {
+      ASSERT_GE(distance_to_keep_out(box, p), box.clearance_mm + tube_radius);
+      ASSERT_GE(distance_to_keep_out(cyl, p), cyl.clearance_mm + tube_radius);
+    }
+  }
+  // Exact distances: inside a box 0; from a cylinder's axis, the radius less.
+  EXPECT_EQ(distance_to_keep_out(box, Vec3(50, 100, 0)), 0.0);
+  EXPECT_NEAR(distance_to_keep_out(box, Vec3(80, 100, 0)), 10.0, 1e-12);
+  EXPECT_NEAR(distance_to_keep_out(cyl, Vec3(170, 150, 20)), 15.0, 1e-12);
+  // The half-line starts at `at`: below it, distance is to that end.
+  EXPECT_NEAR(distance_to_keep_out(cyl, Vec3(150, 150, -8)), 3.0, 1e-12);
+}
+
+TEST(KeepOuts, BadZonesAreRefused) {
+  const Mesh plate = make_square(50.0, {5.0, 0.2, 3});
+  KeepOut z;
+  z.name = "ejector pin 1";
+  z.direction = Vec3::Zero();
+  z.diameter_mm = 6;
+  EXPECT_THROW(cut_keep_outs(plate, {z}, 6), InputError);
+  z.direction = Vec3::UnitZ();
+  z.diameter_mm = 0;
+  EXPECT_THROW(cut_keep_outs(plate, {z}, 6), InputError);
+  KeepOut b;
+  b.kind = KeepOut::Kind::kBox;
+  b.name = "keep-out 1";
+  b.lo = Vec3(10, 10, 10);
+  b.hi = Vec3(5, 20, 20);
+  EXPECT_THROW(cut_keep_outs(plate, {b}, 6), InputError);
+}
