@@ -7,8 +7,8 @@
 #include <map>
 #include <tuple>
 
-#include "core/surface/axis_quality.h"
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace spiralcool {
 
@@ -92,39 +92,23 @@ std::vector<Vec3> smoothed_within(const std::vector<Vec3>& p, double window, dou
 /// Segments of a polyline in a uniform grid, for distances below a bound.
 class SegmentGrid {
  public:
-  SegmentGrid(const std::vector<Vec3>& p, double cell) : p_(p), cell_(cell) {
-    for (size_t i = 0; i + 1 < p.size(); ++i) {
-      const Vec3 lo = p[i].cwiseMin(p[i + 1]), hi = p[i].cwiseMax(p[i + 1]);
-      const auto a = key(lo), b = key(hi);
-      for (int x = std::get<0>(a); x <= std::get<0>(b); ++x)
-        for (int y = std::get<1>(a); y <= std::get<1>(b); ++y)
-          for (int z = std::get<2>(a); z <= std::get<2>(b); ++z) cells_[{x, y, z}].push_back(i);
-    }
+  SegmentGrid(const std::vector<Vec3>& p, double cell) : p_(p), grid_(cell) {
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+      grid_.insert_box(p[i].cwiseMin(p[i + 1]), p[i].cwiseMax(p[i + 1]), i);
   }
   /// Distance to the polyline, exact when below one cell, else at least one cell.
   double distance(const Vec3& q) const {
-    const auto k = key(q);
     double best = std::numeric_limits<double>::infinity();
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = cells_.find({std::get<0>(k) + dx, std::get<1>(k) + dy, std::get<2>(k) + dz});
-          if (it == cells_.end()) continue;
-          for (size_t i : it->second)
-            best = std::min(best, point_segment_distance(q, p_[i], p_[i + 1]));
-        }
-    return std::min(best, cell_);
+    grid_.visit_near(q, [&](const std::vector<size_t>& segments) {
+      for (size_t i : segments) best = std::min(best, point_segment_distance(q, p_[i], p_[i + 1]));
+      return false;
+    });
+    return std::min(best, grid_.cell_mm());
   }
 
  private:
-  std::tuple<int, int, int> key(const Vec3& q) const {
-    return {static_cast<int>(std::floor(q.x() / cell_)),
-            static_cast<int>(std::floor(q.y() / cell_)),
-            static_cast<int>(std::floor(q.z() / cell_))};
-  }
   const std::vector<Vec3>& p_;
-  double cell_;
-  std::map<std::tuple<int, int, int>, std::vector<size_t>> cells_;
+  CellGrid grid_;
 };
 
 /// Fillets vertices with given tangent lengths. Where two neighbouring arcs would leave less than
@@ -171,12 +155,9 @@ TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, doubl
 TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr) {
   std::vector<double> t(v.size(), 0.0);
   for (size_t i = 1; i + 1 < v.size(); ++i) {
-    const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i], e2 = v[i + 1] - v[i - 1];
+    const Vec3 e0 = v[i] - v[i - 1], e1 = v[i + 1] - v[i];
     const double a = std::acos(std::clamp(e0.normalized().dot(e1.normalized()), -1.0, 1.0));
-    const double area2 = e0.cross(e1).norm();
-    const double circum = area2 > 0 ? e0.norm() * e1.norm() * e2.norm() / (2.0 * area2)
-                                    : std::numeric_limits<double>::infinity();
-    t[i] = circum * std::tan(0.5 * a);
+    t[i] = circumradius(v[i - 1], v[i], v[i + 1]) * std::tan(0.5 * a);
   }
   return fillet_lengths(v, std::move(t), min_straight, min_clr);
 }

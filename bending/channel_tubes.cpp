@@ -7,7 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/errors.h"
 
 namespace spiralcool {

@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "bending/tube_path.h"
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/mold/keep_outs.h"
 #include "core/mesh/mesh.h"
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
 #include "core/errors.h"
 
 namespace spiralcool {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
 #include "core/errors.h"
 
 namespace spiralcool {

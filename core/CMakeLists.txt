@@ -3,11 +3,16 @@
 # OpenCASCADE.
 add_library(spiralcool_core STATIC
   errors.h
+  geometry.h
+  geometry.cpp
+  point_tree.h
   stage_timer.h
   union_find.h
   # mesh/: the mesh type, readers and validation, submeshes
   mesh/mesh.h
   mesh/mesh.cpp
+  mesh/closest_point.h
+  mesh/closest_point.cpp
   mesh/mesh_io.h
   mesh/mesh_io.cpp
   mesh/submesh.h

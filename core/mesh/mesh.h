@@ -12,7 +12,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
+
+#include "core/geometry.h"
 
 namespace spiralcool {
 
@@ -27,7 +30,6 @@ struct MeshTraits : public OpenMesh::DefaultTraits {
 /// construction, so handles are dense indices 0..n-1 and may be used to index plain arrays.
 using Mesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 
-using Vec3 = Eigen::Vector3d;
 using Face = std::array<int, 3>;
 
 /// Builds a mesh from indexed triangles. Vertex order is kept (vertex i of the result is

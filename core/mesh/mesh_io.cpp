@@ -773,32 +773,22 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
     // Hash grid with cell = tolerance: a vertex within tolerance lies in one of the 27 cells
     // around. Vertices are visited in index order and only survivors are inserted, so the lowest
     // index wins.
-    std::unordered_map<std::array<uint64_t, 3>, std::vector<int>, Vec3Hash> grid;
-    auto cell = [&](const Vec3& p) {
-      std::array<int64_t, 3> c;
-      for (int k = 0; k < 3; ++k) c[k] = static_cast<int64_t>(std::floor((p[k] - lo[k]) / tol_mm));
-      return c;
-    };
+    CellGrid grid(tol_mm, lo);
     for (int v = 0; v < n; ++v) {
       if (remap[v] != v) continue;  // already an exact duplicate
-      const auto c = cell(pts[v]);
       int found = -1;
-      for (int dx = -1; dx <= 1 && found < 0; ++dx)
-        for (int dy = -1; dy <= 1 && found < 0; ++dy)
-          for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-            auto it = grid.find({static_cast<uint64_t>(c[0] + dx), static_cast<uint64_t>(c[1] + dy),
-                                 static_cast<uint64_t>(c[2] + dz)});
-            if (it == grid.end()) continue;
-            for (int w : it->second)
-              if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || w < found)) found = w;
-          }
+      // The first cell (in the grid's fixed order) that holds a vertex within tolerance decides.
+      grid.visit_near(pts[v], [&](const std::vector<size_t>& cell) {
+        for (size_t w : cell)
+          if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || static_cast<int>(w) < found))
+            found = static_cast<int>(w);
+        return found >= 0;
+      });
       if (found >= 0) {
         remap[v] = found;
         ++welded_here;
       } else {
-        grid[{static_cast<uint64_t>(c[0]), static_cast<uint64_t>(c[1]),
-              static_cast<uint64_t>(c[2])}]
-            .push_back(v);
+        grid.insert(pts[v], static_cast<size_t>(v));
       }
     }
     for (int v = 0; v < n; ++v) remap[v] = remap[remap[v]];

@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/errors.h"
 #include "core/mesh/mesh_io.h"
 

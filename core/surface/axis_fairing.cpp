@@ -29,20 +29,13 @@ std::vector<Vec3> resampled(const std::vector<Vec3>& p, double step) {
   return out;
 }
 
-double circle_radius(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e0 = b - a, e1 = c - b, e2 = c - a;
-  const double area2 = e0.cross(e1).norm();
-  if (!(area2 > 1e-12)) return std::numeric_limits<double>::infinity();
-  return e0.norm() * e1.norm() * e2.norm() / (2.0 * area2);
-}
-
 /// Radius at every point of an evenly sampled polyline: the circle through i − k, i, i + k; the
 /// points within k of an end take the nearest measured value.
 std::vector<double> radii(const std::vector<Vec3>& p, size_t k) {
   const size_t n = p.size();
   std::vector<double> r(n, std::numeric_limits<double>::infinity());
   if (n < 2 * k + 1) return r;
-  for (size_t i = k; i + k < n; ++i) r[i] = circle_radius(p[i - k], p[i], p[i + k]);
+  for (size_t i = k; i + k < n; ++i) r[i] = circumradius(p[i - k], p[i], p[i + k]);
   for (size_t i = 0; i < k; ++i) r[i] = r[k];
   for (size_t i = n - k; i < n; ++i) r[i] = r[n - k - 1];
   return r;

@@ -10,7 +10,8 @@
 
 #include <vector>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/mesh/mesh.h"
 
 namespace spiralcool {

@@ -2,9 +2,9 @@
 /// \file axis_quality.h
 /// Measures of a channel axis on its working surface: spacing between neighbouring turns,
 /// self-intersection, and coverage of the surface (the share within 0.6·W of an axis). Used by
-/// the report and by the tests alike.
+/// the report and by the tests alike. (General geometry — lengths, distances, the cell grid — is
+/// core/geometry.h; closest points on a mesh, core/mesh/closest_point.h.)
 
-#include <memory>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -55,47 +55,5 @@ struct CoverageResult {
 /// Area-weighted coverage of the surface by a set of axes, sampled at sub-triangle centroids.
 CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
                         const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& options);
-
-/// Arc length from the first point to each point of a polyline (0 for the first).
-std::vector<double> arc_lengths(const std::vector<Vec3>& p);
-
-/// Length (mm) of a polyline: arc_lengths(p).back(), 0 for fewer than two points.
-double polyline_length(const std::vector<Vec3>& p);
-
-/// Distance (mm) from p to the segment ab (to a when a = b).
-double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
-
-/// Distance (mm) from p to a polyline (+inf for fewer than two points), by every segment.
-double point_polyline_distance(const Vec3& p, const std::vector<Vec3>& line);
-
-/// The point of triangle abc closest to p.
-Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
-
-/// Distance (mm) from a point to the closest point of a triangle.
-double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
-
-/// Closest points on a mesh, exact per triangle, with a k-d tree over face centroids (built once)
-/// to find the candidate faces.
-class ClosestPointQuery {
- public:
-  explicit ClosestPointQuery(const Mesh& mesh);
-  ~ClosestPointQuery();
-  ClosestPointQuery(const ClosestPointQuery&) = delete;
-  ClosestPointQuery& operator=(const ClosestPointQuery&) = delete;
-
-  struct Hit {
-    int face = -1;
-    Vec3 point = Vec3::Zero();
-    double distance = 0;
-  };
-  Hit closest(const Vec3& q) const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-/// Distance (mm) from each query point to the mesh surface (ClosestPointQuery).
-std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries);
 
 }  // namespace spiralcool

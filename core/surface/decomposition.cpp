@@ -8,9 +8,9 @@
 #include <queue>
 #include <string>
 
+#include "core/errors.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
-#include "core/errors.h"
 
 namespace spiralcool {
 

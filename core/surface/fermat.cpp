@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/surface/contours.h"
 #include "core/surface/winding_spiral.h"
 
@@ -31,12 +32,8 @@ double tightest_radius(const std::vector<Vec3>& p, double chord) {
   step /= static_cast<double>(p.size() - 1);
   const size_t q =
       std::max<size_t>(1, static_cast<size_t>(std::lround(chord / std::max(step, 1e-12))));
-  for (size_t j = q; j + q < p.size(); ++j) {
-    const Vec3 &a = p[j - q], &b = p[j], &c = p[j + q];
-    const double area2 = (b - a).cross(c - a).norm();
-    if (area2 > 0)
-      r_min = std::min(r_min, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2 * area2));
-  }
+  for (size_t j = q; j + q < p.size(); ++j)
+    r_min = std::min(r_min, circumradius(p[j - q], p[j], p[j + q]));
   return r_min;
 }
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "core/surface/contours.h"
 #include "core/errors.h"
+#include "core/surface/contours.h"
 
 namespace spiralcool {
 
@@ -350,10 +350,8 @@ double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size
   const size_t q = std::max<size_t>(1, n / 12);
   double r_min = std::numeric_limits<double>::infinity();
   for (size_t j = from + q; j + q < to; ++j) {
-    const Vec3 &a = pts[j - q].position, &b = pts[j].position, &c = pts[j + q].position;
-    const double area2 = (b - a).cross(c - a).norm();
-    if (area2 <= 0) continue;
-    r_min = std::min(r_min, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2.0 * area2));
+    r_min =
+        std::min(r_min, circumradius(pts[j - q].position, pts[j].position, pts[j + q].position));
   }
   return r_min;
 }

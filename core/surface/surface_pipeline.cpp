@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "core/errors.h"
-#include "core/surface/fermat.h"
 #include "core/stage_timer.h"
+#include "core/surface/fermat.h"
 
 namespace spiralcool {
 
@@ -124,7 +124,6 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
         if (!f.made()) return;
         ChannelAxis a = axis_from(f);
         a.turns = f.turns;
-        a.min_turn_radius_mm = std::min(f.min_turn_radius_mm, f.s_turn_radius_mm);
         a.end = SpiralEnd::kFermatCentre;
         found.push_back(measure(std::move(a), linking));
       };
@@ -136,7 +135,6 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       auto add = [&](const SpiralResult& s, const char* linking) {
         ChannelAxis a = axis_from(s);
         a.turns = s.turns();
-        a.min_turn_radius_mm = s.min_turn_radius_mm;
         a.end = s.end;
         found.push_back(measure(std::move(a), linking));
       };

@@ -57,7 +57,6 @@ struct ChannelAxis {
   std::vector<double> bdm;   ///< BDM value at each point (mm)
   double length_mm = 0;
   int turns = 0;
-  double min_turn_radius_mm = 0;
   double end_value_mm = 0;     ///< BDM where the spiral ends
   double area_inside_mm2 = 0;  ///< area inside the last turn, left without channel
   SpiralEnd end = SpiralEnd::kNoContour;
@@ -74,7 +73,9 @@ struct ChannelAxis {
   Vec3 fairing_shift_at = Vec3::Zero();
   double fairing_cut_mm = 0;        ///< length dropped at the outlet end: no bendable way through
   double fairing_cut_inlet_mm = 0;  ///< and at the inlet end
-  double tightest_radius_mm = 0;    ///< tightest circle through points 4 mm either side, as written
+  /// The one radius gauge of the report: the tightest circle through points 4 mm either side along
+  /// the axis as written (tightest_radius(), what the fairing holds to the bend radius).
+  double tightest_radius_mm = 0;
   double turn_gap_mm = 0;           ///< closest approach of neighbouring turns (min_turn_gap)
 };
 

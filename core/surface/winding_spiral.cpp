@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
-#include "core/surface/contours.h"
 #include "core/errors.h"
+#include "core/surface/contours.h"
 
 namespace spiralcool {
 

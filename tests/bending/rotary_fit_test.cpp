@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "bending/tube_design.h"
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
 #include "core/errors.h"
 #include "tests/bending/test_axes.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
 #include "core/errors.h"
 #include "core/samples/parts.h"
 #include "tests/core/mold/self_intersection.h"

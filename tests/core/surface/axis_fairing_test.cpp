@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/samples/shapes.h"
 
 using namespace spiralcool;

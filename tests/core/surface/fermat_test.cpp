@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/surface/boundary_distance.h"
 #include "core/samples/shapes.h"
 

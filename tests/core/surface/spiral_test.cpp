@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/surface/axis_quality.h"
+#include "core/geometry.h"
+#include "core/mesh/closest_point.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
 #include "core/errors.h"
