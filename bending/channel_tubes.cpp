@@ -7,9 +7,9 @@
 #include <memory>
 #include <optional>
 
+#include "core/errors.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
-#include "core/errors.h"
 
 namespace spiralcool {
 

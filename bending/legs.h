@@ -16,8 +16,8 @@
 #include "bending/tube_path.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
-#include "core/mold/keep_outs.h"
 #include "core/mesh/mesh.h"
+#include "core/mold/keep_outs.h"
 
 namespace spiralcool {
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/geometry.h"
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace spiralcool {
 

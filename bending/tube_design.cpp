@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "core/geometry.h"
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace spiralcool {
 

@@ -29,8 +29,8 @@
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
-#include "step/step_part.h"
 #include "export/tables.h"
+#include "step/step_part.h"
 
 namespace fs = std::filesystem;
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/surface/boundary_distance.h"
 #include "core/samples/shapes.h"
+#include "core/surface/boundary_distance.h"
 
 int main() {
   using namespace spiralcool;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
-#include "core/errors.h"
 #include "core/mesh/mesh_io.h"
 
 namespace spiralcool {

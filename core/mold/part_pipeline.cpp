@@ -3,8 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.h"
-#include "core/stage_timer.h"
 #include "core/mesh/submesh.h"
+#include "core/stage_timer.h"
 #include "core/union_find.h"
 
 namespace spiralcool {

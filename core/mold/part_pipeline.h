@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/mesh.h"
 #include "core/mold/design_rules.h"
 #include "core/mold/keep_outs.h"
-#include "core/mesh/mesh.h"
 #include "core/mold/mold_halves.h"
 #include "core/mold/offset_surface.h"
 #include "core/surface/surface_pipeline.h"

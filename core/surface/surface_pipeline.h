@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/mesh.h"
 #include "core/surface/axis_fairing.h"
 #include "core/surface/axis_quality.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
 #include "core/surface/decomposition.h"
-#include "core/mesh/mesh.h"
 #include "core/surface/spiral.h"
 #include "core/surface/winding_spiral.h"
 
@@ -76,7 +76,7 @@ struct ChannelAxis {
   /// The one radius gauge of the report: the tightest circle through points 4 mm either side along
   /// the axis as written (tightest_radius(), what the fairing holds to the bend radius).
   double tightest_radius_mm = 0;
-  double turn_gap_mm = 0;           ///< closest approach of neighbouring turns (min_turn_gap)
+  double turn_gap_mm = 0;  ///< closest approach of neighbouring turns (min_turn_gap)
 };
 
 /// One verified property of the design, as listed in report.json's `checks`.

@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include "core/samples/shapes.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
 #include "core/surface/decomposition.h"
-#include "core/samples/shapes.h"
 #include "core/surface/spiral.h"
 #include "core/surface/surface_pipeline.h"
 

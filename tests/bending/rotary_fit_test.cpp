@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "bending/tube_design.h"
-#include "core/geometry.h"
 #include "core/errors.h"
+#include "core/geometry.h"
 #include "tests/bending/test_axes.h"
 
 using namespace spiralcool;

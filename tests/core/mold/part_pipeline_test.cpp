@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/geometry.h"
 #include "core/errors.h"
+#include "core/geometry.h"
 #include "core/samples/parts.h"
 #include "tests/core/mold/self_intersection.h"
 

@@ -4,10 +4,10 @@
 
 #include <deque>
 
-#include "core/surface/boundary_distance.h"
-#include "core/surface/contours.h"
 #include "core/errors.h"
 #include "core/samples/shapes.h"
+#include "core/surface/boundary_distance.h"
+#include "core/surface/contours.h"
 
 using namespace spiralcool;
 

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "core/surface/axis_quality.h"
+#include "core/errors.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
+#include "core/samples/shapes.h"
+#include "core/surface/axis_quality.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
-#include "core/errors.h"
-#include "core/samples/shapes.h"
 
 using namespace spiralcool;
 

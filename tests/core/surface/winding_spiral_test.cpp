@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "core/surface/axis_quality.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
-#include "core/surface/boundary_distance.h"
 #include "core/samples/shapes.h"
+#include "core/surface/axis_quality.h"
+#include "core/surface/boundary_distance.h"
 
 using namespace spiralcool;
 
