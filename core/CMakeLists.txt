@@ -2,6 +2,7 @@
 # Depends on OpenMesh, Eigen, OpenVDB (offset and the embedded parts only), nanoflann; never on
 # OpenCASCADE.
 add_library(spiralcool_core STATIC
+  check.h
   errors.h
   geometry.h
   geometry.cpp
