@@ -10,6 +10,11 @@
 
 namespace spiralcool {
 
+double bend_radius_mm(const TubeOptions& o) {
+  if (o.process == BendProcess::kFreeform || o.rotary.dies_mm.empty()) return o.fit.min_clr_mm;
+  return *std::min_element(o.rotary.dies_mm.begin(), o.rotary.dies_mm.end());
+}
+
 const char* to_string(BendProcess p) {
   return p == BendProcess::kFreeform ? "freeform" : "rotary-draw";
 }

@@ -24,10 +24,18 @@ struct TubeOptions {
   RotaryOptions rotary;  ///< rotary-draw: dies, clamp, grip, tail, tolerance
   MachineOptions machine;
   bool alternatives = true;  ///< look for the nearest feasible changes when a check fails
+  /// No bend of the tube larger than this (degrees, ≤ 180): a larger one is made as equal bends on
+  /// the same arc, back to back.
+  double max_angle_deg = 180;
   double tolerance() const {
     return process == BendProcess::kFreeform ? fit.tolerance_mm : rotary.tolerance_mm;
   }
 };
+
+/// The one bend radius the layout must respect (mm), from the tube and bender options: the
+/// free-form bender's smallest centre-line radius, or the smallest die of a rotary-draw bender.
+/// The spirals, the fairing, the legs and the alternatives all take it from here.
+double bend_radius_mm(const TubeOptions& options);
 
 /// A check of the bending stage, as report.json lists it.
 struct TubeCheck {
