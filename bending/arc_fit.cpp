@@ -457,18 +457,6 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
     consider(std::move(fit));
     if (within) break;
   }
-  // What the bender cannot make, bend by bend.
-  for (size_t i = 1; i <= best.path.bends(); ++i)
-    if (best.path.clr[i] < o.min_clr_mm)
-      best.issues.push_back(
-          {"min_clr", static_cast<int>(i), best.path.points[i], best.path.clr[i], o.min_clr_mm});
-  if (o.min_straight_mm > 0)
-    for (size_t i = 1; i + 1 < best.lra.rows.size(); ++i)
-      if (best.lra.rows[i].l < o.min_straight_mm - 1e-9)
-        best.issues.push_back({"min_straight", static_cast<int>(i + 1), best.path.points[i],
-                               best.lra.rows[i].l, o.min_straight_mm});
-  if (best.max_deviation_mm > o.tolerance_mm)
-    best.issues.push_back({"tolerance", 0, Vec3::Zero(), best.max_deviation_mm, o.tolerance_mm});
   return best;
 }
 

@@ -6,7 +6,7 @@
 /// with the circle through their neighbours — each tightened until the exact deviation of the
 /// result from the axis is within the tolerance; the one with fewer bends is kept. What the bender
 /// cannot make — an arc below its smallest radius, a straight below its shortest — is never hidden:
-/// each is reported with where and by how much.
+/// tube_checks() (tube_design.h) reports each with where and by how much.
 
 #include <algorithm>
 #include <memory>
@@ -23,14 +23,6 @@ struct FreeformOptions {
   double tolerance_mm = 0.5;   ///< centre line within this of the axis
 };
 
-/// A constraint the fitted tube breaks, at a place on it.
-struct FitIssue {
-  std::string name;  ///< "min_clr", "min_straight", "tolerance"
-  int bend = 0;      ///< bend (from 1) or straight (row of the LRA table) it concerns; 0 = none
-  Vec3 at = Vec3::Zero();
-  double value = 0, limit = 0;
-};
-
 struct TubeFit {
   TubePath path;
   LraTable lra;
@@ -38,7 +30,6 @@ struct TubeFit {
   double axis_length_mm = 0;
   size_t worst_axis_point = 0;    ///< the axis point farthest from the centre line (or 0)
   double chord_tolerance_mm = 0;  ///< the setting used: tangent-point spacing or chord tolerance
-  std::vector<FitIssue> issues;   ///< empty when the bender can make the tube as fitted
   double bends_per_m() const {
     return 1000.0 * static_cast<double>(path.bends()) / std::max(lra.cut_length_mm, 1e-9);
   }
@@ -63,7 +54,7 @@ class AxisGauge {
   AxisGauge& operator=(const AxisGauge&) = delete;
 
   /// The path measured against the axis: LRA table and exact two-way deviation; `setting` is
-  /// recorded as chord_tolerance_mm. No issues are filled in.
+  /// recorded as chord_tolerance_mm.
   TubeFit measure(TubePath path, double setting) const;
 
  private:

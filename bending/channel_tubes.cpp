@@ -81,8 +81,9 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       for (size_t j = 0; j < channels.size(); ++j) all[j].id = channels[j].id;
       all[i] = t.route;
       std::array<bool, 2> clash = {false, false};
-      for (const LegClash& k : leg_clashes(all, own))
-        if (k.channel == c.id) clash[k.end == "outlet"] = true;
+      for (int e = 0; e < 2; ++e)
+        for (const Check& k : leg_clashes(all, own, e ? LegEnds::kOutlet : LegEnds::kInlet))
+          if (k.channel == c.id) clash[e] = true;
       return clash;
     };
     // The channel shortened by these lengths at its ends, fitted and routed; none if it was to
@@ -123,7 +124,7 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
     routes.push_back(out[i].route);
     ob.axes[i] = out[i].axis;
   }
-  const std::vector<LegClash> clashes = leg_clashes(routes, ob);
+  const std::vector<Check> clashes = leg_clashes(routes, ob);
   for (ChannelTube& t : out) {
     try {
       replace_path(t.tube, with_legs(t.tube.fit.path, t.route.inlet, t.route.outlet), o.tube);
@@ -131,14 +132,10 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       throw InputError("channel " + t.route.id + ": legs: " + e.what());
     }
     int n = 0;
-    for (const LegClash& k : clashes) n += k.channel == t.route.id;
-    t.tube.checks.push_back({"leg_clashes", static_cast<double>(n), 0, "<=", n == 0});
-    for (const LegClash& k : clashes) {
-      if (k.channel != t.route.id) continue;
-      TubeCheck check{"leg_clearance", k.distance_mm, k.limit_mm, ">=", false, true, k.at};
-      check.to = k.what + " (" + k.end + " leg)";
-      t.tube.checks.push_back(check);
-    }
+    for (const Check& k : clashes) n += k.channel == t.route.id;
+    t.tube.checks.push_back(Check::at_most("leg_clashes", n, 0));
+    for (const Check& k : clashes)
+      if (k.channel == t.route.id) t.tube.checks.push_back(k);
   }
   return out;
 }

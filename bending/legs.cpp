@@ -175,14 +175,18 @@ namespace {
 void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
                 const ClosestPointQuery* on_part, const std::string& channel,
                 const std::vector<ChannelRoute>* other_legs, const std::vector<std::string>& names,
-                std::vector<LegClash>& out, bool first_only) {
+                std::vector<Check>& out, bool first_only) {
   const LegClearanceOptions& o = ob.clearance;
   const double tube_limit = o.tube_od_mm + o.min_tube_gap_mm;
   const char* end = outlet ? "outlet" : "inlet";
   Eigen::AlignedBox3d leg_box;
   for (const Vec3& p : leg.points) leg_box.extend(p);
   auto report = [&](const std::string& what, const Vec3& at, double d, double limit) {
-    if (d < limit - 1e-9) out.push_back({channel, end, what, at, d, limit});
+    if (d < limit - 1e-9) {
+      Check c = Check::at_least("leg_clearance", d, limit);
+      c.pass = false;  // only what comes too close is listed
+      out.push_back(c.on(channel).near(at, what + " (" + end + " leg)"));
+    }
     return first_only && !out.empty();
   };
   for (size_t cj = 0; cj < ob.axes.size(); ++cj) {
@@ -300,11 +304,11 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
           if (via > 0 && vias[via].norm() == 0) continue;
           const double run = via_mm + (variant > 0 && variant % 2 == 0 ? o.radius_mm : 0.0);
           const Leg leg = leg_out(end, heading, dir, o, vias[via], run);
-          std::vector<LegClash> found;
+          std::vector<Check> found;
           const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;
           clashes_of(leg, own, outlet, ob, on_part, c.id, nullptr, names, found, false);
           double margin = leg.in_block ? 0.0 : -1e9;
-          for (const LegClash& k : found) margin = std::min(margin, k.distance_mm - k.limit_mm);
+          for (const Check& k : found) margin = std::min(margin, k.value - k.limit);
           clear = margin >= 0;
           if (!have || margin > best_margin) chosen = leg, best_margin = margin;
           have = true;
@@ -321,16 +325,18 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
   return out;
 }
 
-std::vector<LegClash> leg_clashes(const std::vector<ChannelRoute>& routes, const LegObstacles& ob) {
+std::vector<Check> leg_clashes(const std::vector<ChannelRoute>& routes, const LegObstacles& ob,
+                               LegEnds ends) {
   std::unique_ptr<ClosestPointQuery> own_query;
   const ClosestPointQuery* on_part = part_query(ob, own_query);
   std::vector<std::string> names;
   for (const ChannelRoute& r : routes) names.push_back(r.id);
-  std::vector<LegClash> out;
+  std::vector<Check> out;
   for (size_t ci = 0; ci < routes.size(); ++ci)
     for (int e = 0; e < 2; ++e)
-      clashes_of(e == 0 ? routes[ci].inlet : routes[ci].outlet, ci, e == 1, ob, on_part,
-                 routes[ci].id, &routes, names, out, false);
+      if (ends == LegEnds::kBoth || (e == 1) == (ends == LegEnds::kOutlet))
+        clashes_of(e == 0 ? routes[ci].inlet : routes[ci].outlet, ci, e == 1, ob, on_part,
+                   routes[ci].id, &routes, names, out, false);
   return out;
 }
 

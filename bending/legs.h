@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bending/tube_path.h"
+#include "core/check.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
 #include "core/mesh/mesh.h"
@@ -98,19 +99,16 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels,
                                      const LegOptions& options, const LegObstacles& obstacles,
                                      double via_mm = 0);
 
-/// The closest approach of a leg to something it must keep clear of.
-struct LegClash {
-  std::string channel;  ///< the leg's channel
-  std::string end;      ///< "inlet" or "outlet"
-  std::string what;     ///< "channel core-1", "part", "ejector pin 1", …
-  Vec3 at = Vec3::Zero();
-  double distance_mm = 0, limit_mm = 0;  ///< centre line to it, and the least allowed
-};
+/// Which legs leg_clashes() measures.
+enum class LegEnds { kBoth, kInlet, kOutlet };
 
 /// Every leg's closest approach to the other tubes (centre lines: OD + gap), the part (OD/2 +
-/// steel) and each zone (OD/2 + its clearance), where it is below the limit: one entry per leg
-/// and obstacle, at its worst place. The own axis near the leg's root is not an obstacle.
-std::vector<LegClash> leg_clashes(const std::vector<ChannelRoute>& routes,
-                                  const LegObstacles& obstacles);
+/// steel) and each zone (OD/2 + its clearance), where it is below the limit: one failed
+/// `leg_clearance` check per leg and obstacle, at its worst place — value the centre line's
+/// distance, limit the least allowed, `channel` the leg's, `to` what it comes near and which leg
+/// ("channel core-1 (inlet leg)", "part (outlet leg)", "ejector pin 1 (inlet leg)"). The own axis
+/// near the leg's root is not an obstacle.
+std::vector<Check> leg_clashes(const std::vector<ChannelRoute>& routes,
+                               const LegObstacles& obstacles, LegEnds ends = LegEnds::kBoth);
 
 }  // namespace spiralcool

@@ -190,23 +190,6 @@ TubeFit fit_rotary(const std::vector<Vec3>& axis, const RotaryOptions& o) {
     for (size_t i : greedy_chords(smooth, share * o.tolerance_mm)) v.push_back(smooth[i]);
     if (consider(gauge.measure(filleted_at(std::move(v), die), share))) break;
   }
-  // What the machine cannot hold, straight by straight: row 0 is the first straight (grip), the
-  // last row the last (tail), the others lie between bends (clamp).
-  const auto& rows = best.lra.rows;
-  const auto& pts = best.path.points;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const bool first = i == 0, last = i + 1 == rows.size();
-    const double limit = first ? o.grip_mm : last ? o.tail_mm : o.clamp_mm;
-    if (rows[i].l >= limit - 1e-9 || (first && last)) continue;
-    const Vec3 at = 0.5 * (pts[i] + pts[i + 1]);  // the middle of the straight's segment
-    best.issues.push_back({first  ? "grip"
-                           : last ? "tail"
-                                  : "min_straight",
-                           static_cast<int>(i + 1), at, rows[i].l, limit});
-  }
-  if (best.max_deviation_mm > o.tolerance_mm)
-    best.issues.push_back(
-        {"tolerance", 0, axis[best.worst_axis_point], best.max_deviation_mm, o.tolerance_mm});
   return best;
 }
 

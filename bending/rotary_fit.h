@@ -23,8 +23,9 @@ struct RotaryOptions {
 /// Fits the axis: vertices where the longest chords within a share of the tolerance meet, each
 /// bent on the smallest die (the shortest tangents leave the longest straights); bends whose
 /// tangents would overlap are merged. The share is tightened until the exact deviation is within
-/// the tolerance. `issues` lists each straight below the clamp ("min_straight"), a first straight
-/// below the grip ("grip"), a last below the tail ("tail"), and a deviation over the tolerance.
+/// the tolerance. What the machine cannot hold — a straight below the clamp, a first straight
+/// below the grip, a last below the tail, a deviation over the tolerance — is for tube_checks()
+/// (tube_design.h) to list, place by place.
 /// \throw InputError as check_axis(), or for no die, a non-positive die or tolerance.
 TubeFit fit_rotary(const std::vector<Vec3>& axis, const RotaryOptions& options);
 

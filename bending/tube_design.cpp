@@ -19,6 +19,41 @@ const char* to_string(BendProcess p) {
   return p == BendProcess::kFreeform ? "freeform" : "rotary-draw";
 }
 
+TubePath split_large_bends(const TubePath& path, double max_angle_deg) {
+  const size_t n = path.points.size();
+  if (n < 3 || !(max_angle_deg > 0)) return path;
+  const double max_angle = max_angle_deg * M_PI / 180.0;
+  TubePath out;
+  out.points.push_back(path.points[0]);
+  out.clr.push_back(0);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const Vec3& p = path.points[i];
+    const Vec3 u_in = (p - path.points[i - 1]).normalized();
+    const Vec3 u_out = (path.points[i + 1] - p).normalized();
+    const double a = std::acos(std::clamp(u_in.dot(u_out), -1.0, 1.0));
+    const int k = static_cast<int>(std::ceil(a / max_angle - 1e-12));
+    if (k <= 1) {
+      out.points.push_back(p);
+      out.clr.push_back(path.clr[i]);
+      continue;
+    }
+    // The arc from the first tangent point, centre c, turning from u_in towards n: k equal bends,
+    // each vertex where the tangents at its arc's ends meet (r / cos of half its angle from c).
+    const double r = path.clr[i];
+    const Vec3 n_dir = (u_out - u_out.dot(u_in) * u_in).normalized();
+    const Vec3 c = p - r * std::tan(0.5 * a) * u_in + r * n_dir;
+    const double part = a / k, reach = r / std::cos(0.5 * part);
+    for (int j = 0; j < k; ++j) {
+      const double phi = (j + 0.5) * part;
+      out.points.push_back(c + reach * (-std::cos(phi) * n_dir + std::sin(phi) * u_in));
+      out.clr.push_back(r);
+    }
+  }
+  out.points.push_back(path.points.back());
+  out.clr.push_back(0);
+  return out;
+}
+
 namespace {
 
 std::string mm(double v) {
@@ -27,19 +62,24 @@ std::string mm(double v) {
   return b;
 }
 
-/// The checks of a fitted tube, from its path and LRA table (and the fit's measured deviation):
-/// the limits as a whole, then every place that breaks one.
-std::vector<TubeCheck> checks_of(const TubeFit& fit, const TubeOptions& o) {
-  std::vector<TubeCheck> out;
+}  // namespace
+
+std::vector<Check> tube_checks(const TubeFit& fit, const TubeOptions& o) {
+  std::vector<Check> out;
   const bool freeform = o.process == BendProcess::kFreeform;
   const auto& lra = fit.lra;
   const auto& path = fit.path;
+  // The fits build radii and straights to the limit itself: rounding must not fail them.
+  constexpr double kSlack = 1e-9;
   auto add = [&](std::string name, double value, double limit, bool at_least) {
-    out.push_back({std::move(name), value, limit, at_least ? ">=" : "<=",
-                   at_least ? value >= limit - 1e-9 : value <= limit + 1e-9});
+    out.push_back(at_least ? Check::at_least(std::move(name), value, limit, kSlack)
+                           : Check::at_most(std::move(name), value, limit, kSlack));
   };
   auto place = [&](std::string name, double value, double limit, const Vec3& at, size_t bend) {
-    TubeCheck c{std::move(name), value, limit, ">=", false, true, at, static_cast<int>(bend)};
+    Check c = Check::at_least(std::move(name), value, limit);
+    c.pass = false;  // only the places that break the limit are listed
+    c.at = at;
+    c.bend = static_cast<int>(bend);
     out.push_back(c);
   };
   double shortest = std::numeric_limits<double>::infinity();
@@ -56,14 +96,16 @@ std::vector<TubeCheck> checks_of(const TubeFit& fit, const TubeOptions& o) {
   // Every place that breaks a limit, so the shop sees where: a bend at its intersection point, a
   // straight at the middle of its segment. (Rotary-draw arcs are on a die by construction.)
   for (size_t i = 1; i <= path.bends(); ++i)
-    if (path.clr[i] < min_clr - 1e-9)
+    if (path.clr[i] < min_clr - kSlack)
       place("tube_min_clr", path.clr[i], min_clr, path.points[i], i);
   for (size_t i = 1; i + 1 < lra.rows.size(); ++i)
-    if (lra.rows[i].l < clamp - 1e-9)
+    if (lra.rows[i].l < clamp - kSlack)
       place("tube_min_straight", lra.rows[i].l, clamp, 0.5 * (path.points[i] + path.points[i + 1]),
             i + 1);
   return out;
 }
+
+namespace {
 
 /// The fit and its checks, without alternatives.
 TubeDesign designed(const std::vector<Vec3>& axis, const TubeOptions& o) {
@@ -71,8 +113,12 @@ TubeDesign designed(const std::vector<Vec3>& axis, const TubeOptions& o) {
   t.process = o.process;
   t.fit =
       o.process == BendProcess::kFreeform ? fit_freeform(axis, o.fit) : fit_rotary(axis, o.rotary);
+  if (o.max_angle_deg < 180) {
+    t.fit.path = split_large_bends(t.fit.path, o.max_angle_deg);
+    t.fit.lra = lra_from_path(t.fit.path);
+  }
   t.machine = machine_table(t.fit.lra, o.machine);
-  t.checks = checks_of(t.fit, o);
+  t.checks = tube_checks(t.fit, o);
   return t;
 }
 
@@ -134,8 +180,8 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
   // The first place along the axis that breaks a limit; the channel ended before it.
   const std::vector<double> s = arc_lengths(axis);
   double first = t.fit.max_deviation_mm > o.tolerance() ? s[t.fit.worst_axis_point] : s.back();
-  for (const TubeCheck& c : t.checks)
-    if (!c.pass && c.has_at) first = std::min(first, position_along(axis, s, c.at));
+  for (const Check& c : t.checks)
+    if (!c.pass && c.at) first = std::min(first, position_along(axis, s, *c.at));
   // Bisect for the longest bendable prefix below the first failing place.
   double lo = 0, hi = first;
   TubeAlternative found{"drop_outlet_end", 0, "", 0, 0};
@@ -164,10 +210,10 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
 }  // namespace
 
 void replace_path(TubeDesign& t, TubePath path, const TubeOptions& o) {
-  t.fit.path = std::move(path);
+  t.fit.path = o.max_angle_deg < 180 ? split_large_bends(path, o.max_angle_deg) : std::move(path);
   t.fit.lra = lra_from_path(t.fit.path);
   t.machine = machine_table(t.fit.lra, o.machine);
-  t.checks = checks_of(t.fit, o);
+  t.checks = tube_checks(t.fit, o);
 }
 
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& o) {

@@ -12,6 +12,7 @@
 #include "bending/arc_fit.h"
 #include "bending/machine_table.h"
 #include "bending/rotary_fit.h"
+#include "core/check.h"
 
 namespace spiralcool {
 
@@ -37,18 +38,6 @@ struct TubeOptions {
 /// The spirals, the fairing, the legs and the alternatives all take it from here.
 double bend_radius_mm(const TubeOptions& options);
 
-/// A check of the bending stage, as report.json lists it.
-struct TubeCheck {
-  std::string name;  ///< "tube_min_clr", "tube_min_straight", "tube_tolerance", "tube_grip", …
-  double value = 0, limit = 0;
-  std::string compare;  ///< ">=" or "<="
-  bool pass = true;
-  bool has_at = false;
-  Vec3 at = Vec3::Zero();  ///< where, when it concerns one place
-  int bend = 0;
-  std::string to;  ///< what a clearance is measured to ("part", "channel core-1", …)
-};
-
 /// A change to the job that makes this tube, found by fitting it.
 struct TubeAlternative {
   std::string change;  ///< "tolerance", "die", "process", "drop_outlet_end"
@@ -62,14 +51,21 @@ struct TubeDesign {
   BendProcess process = BendProcess::kFreeform;
   TubeFit fit;
   MachineTable machine;
-  std::vector<TubeCheck> checks;  ///< the limits as a whole, then one failing entry per place
+  /// The limits as a whole ("tube_min_clr", "tube_min_straight", "tube_tolerance", "tube_grip",
+  /// …), then one failing entry per place; the channel is filled in by the caller.
+  std::vector<Check> checks;
   std::vector<TubeAlternative> alternatives;  ///< when a check fails: what would pass
-  bool pass() const {
-    for (const auto& c : checks)
-      if (!c.pass) return false;
-    return true;
-  }
+  bool pass() const { return all_pass(checks); }
 };
+
+/// The checks the bender's limits impose on a fitted tube, from its path and LRA table (and the
+/// fit's measured deviation): each limit as a whole, then every place that breaks one — a bend at
+/// its intersection point, a straight at the middle of its segment.
+std::vector<Check> tube_checks(const TubeFit& fit, const TubeOptions& options);
+
+/// The path with every bend larger than max_angle_deg made as equal bends on the same arc, back to
+/// back (a straight of zero between them): the same centre line, each bend within the limit.
+TubePath split_large_bends(const TubePath& path, double max_angle_deg);
 
 /// \throw InputError as fit_freeform(), fit_rotary() and machine_table().
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& options);

@@ -51,10 +51,10 @@ class Progress {
 };
 
 /// One stderr line per failed check: what, where, and how it misses its limit.
-void say_failed(const std::string& name, const std::string& where, double value,
-                const std::string& compare, double limit) {
-  std::cerr << "spiralcool: check " << name << where << " failed: " << format_number(value) << " "
-            << (compare == ">=" ? "<" : ">") << " " << format_number(limit) << "\n";
+void say_failed(const Check& c, const std::string& where) {
+  std::cerr << "spiralcool: check " << c.name << where << " failed: " << format_number(c.value)
+            << " " << (c.compare == Compare::kAtLeast ? "<" : ">") << " " << format_number(c.limit)
+            << "\n";
 }
 
 std::string channel_suffix(const std::string& channel) {
@@ -67,7 +67,7 @@ bool say_failed_tube_checks(const TubeDesign& t, const std::string& channel) {
   for (const auto& c : t.checks)
     if (!c.pass) {
       pass = false;
-      if (!c.has_at) say_failed(c.name, channel_suffix(channel), c.value, c.compare, c.limit);
+      if (!c.at) say_failed(c, channel_suffix(channel));
     }
   return pass;
 }
@@ -152,7 +152,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   SurfacePipelineOptions o;
   o.refine = f.refine;
   o.spiral.pitch_mm = f.pitch_mm;
-  o.spiral.margin_mm = f.margin_mm;
+  if (f.margin_mm >= 0) o.spiral.margin_mm = f.margin_mm;
   o.spiral.min_radius_mm = f.min_radius_mm;
   o.pattern = f.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
   o.linking = f.linking == "drag"      ? Linking::kDrag
@@ -186,7 +186,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
 
   if (!all_checks_pass(d)) {
     for (const auto& c : d.checks)
-      if (!c.pass) say_failed(c.name, channel_suffix(c.channel), c.value, c.compare, c.limit);
+      if (!c.pass) say_failed(c, channel_suffix(c.channel));
     return 1;
   }
   return 0;
@@ -297,13 +297,13 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   o.rules.pitch_mm = job.pitch_mm;
   o.halves.draw = Vec3(job.draw[0], job.draw[1], job.draw[2]);
   o.halves.parting_height_mm = job.parting_height_mm;
-  o.halves.parting_clearance_mm = job.parting_clearance_mm ? *job.parting_clearance_mm : -1.0;
+  o.parting_clearance_mm = job.parting_clearance_mm;
   o.halves.block = job.block;
   o.surface.pattern = job.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
   o.surface.linking = job.linking == "drag"      ? Linking::kDrag
                       : job.linking == "winding" ? Linking::kWinding
                                                  : Linking::kBest;
-  o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
+  o.surface.spiral.margin_mm = job.margin_mm;
   // No turn tighter than the bender's smallest radius: the freeform minimum, or the smallest die.
   const std::vector<double> dies = job.dies();
   const double bend_radius = job.bender_process == "rotary-draw"
@@ -424,9 +424,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   if (!all_checks_pass(d) || !tubes_pass) {
     for (const auto& s : d.surfaces)
       for (const auto& c : s.design.checks)
-        if (!c.pass)
-          say_failed(c.name, " on " + s.name + channel_suffix(c.channel), c.value, c.compare,
-                     c.limit);
+        if (!c.pass) say_failed(c, " on " + s.name + channel_suffix(c.channel));
     return 1;
   }
   return 0;

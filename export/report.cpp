@@ -11,10 +11,21 @@ nlohmann::json num(double v) {
 }
 }  // namespace
 
+nlohmann::json check_json(const Check& c) {
+  nlohmann::json j = {{"name", c.name},
+                      {"value", num(c.value)},
+                      {"limit", num(c.limit)},
+                      {"compare", to_string(c.compare)},
+                      {"pass", c.pass}};
+  if (!c.channel.empty()) j["channel"] = c.channel;
+  if (c.at) j["at"] = {c.at->x(), c.at->y(), c.at->z()};
+  if (c.bend > 0) j["bend"] = c.bend;
+  if (!c.to.empty()) j["to"] = c.to;
+  return j;
+}
+
 bool all_checks_pass(const SurfaceDesign& d) {
-  for (const auto& c : d.checks)
-    if (!c.pass) return false;
-  return true;
+  return all_pass(d.checks);
 }
 
 nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
@@ -111,15 +122,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
   r["channels"] = channels;
   r["area_without_channel_mm2"] = num(uncovered);
   json checks = json::array();
-  for (const auto& c : d.checks) {
-    json j = {{"name", c.name},
-              {"value", num(c.value)},
-              {"limit", num(c.limit)},
-              {"compare", c.compare},
-              {"pass", c.pass}};
-    if (!c.channel.empty()) j["channel"] = c.channel;
-    checks.push_back(j);
-  }
+  for (const auto& c : d.checks) checks.push_back(check_json(c));
   r["checks"] = checks;
   r["coverage"] = {{"surface", num(d.coverage.share())},
                    {"eligible_area_mm2", num(d.coverage.eligible_area_mm2)},
@@ -170,14 +173,7 @@ nlohmann::json tube_block(const TubeDesign& t, const TubeOptions& o) {
 }
 
 void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::string& channel) {
-  for (const TubeCheck& c : t.checks) {
-    nlohmann::json j = {{"name", c.name},       {"value", num(c.value)}, {"limit", num(c.limit)},
-                        {"compare", c.compare}, {"pass", c.pass},        {"channel", channel}};
-    if (c.has_at) j["at"] = {c.at.x(), c.at.y(), c.at.z()};
-    if (c.bend > 0) j["bend"] = c.bend;
-    if (!c.to.empty()) j["to"] = c.to;
-    checks.push_back(j);
-  }
+  for (Check c : t.checks) checks.push_back(check_json(c.on(channel)));
 }
 
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,

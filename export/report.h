@@ -37,6 +37,10 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
 nlohmann::json tube_block(const TubeDesign& tube, const TubeOptions& options);
 void append_tube_checks(nlohmann::json& checks, const TubeDesign& tube, const std::string& channel);
 
+/// One check as report.json lists it: name, value, limit, compare, pass, and where it applies
+/// (channel, at, bend, to) where it has them.
+nlohmann::json check_json(const Check& check);
+
 /// True when every check of every surface passed.
 bool all_checks_pass(const PartDesign& design);
 

@@ -81,7 +81,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
 
   MoldHalvesOptions ho = o.halves;
   ho.block = d.block;
-  if (ho.parting_clearance_mm < 0) ho.parting_clearance_mm = o.parting_clearance_pitches * W;
+  ho.parting_clearance_mm = o.parting_clearance_mm.value_or(o.parting_clearance_pitches * W);
   d.halves = split_mold_halves(off.mesh, part, ho);
   timer.lap("mold_halves");
 
@@ -113,7 +113,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   std::string last_half;
   for (WorkingSurface& s : candidates) {
     if (s.half != last_half) kept = 0, last_half = s.half;
-    const double margin = so.spiral.margin_mm < 0 ? 0.5 * W : so.spiral.margin_mm;
+    const double margin = so.spiral.margin();
     if (s.design.channels.empty() && s.design.bdm.max_distance < margin) {
       // A strip nowhere wider than the margin (the rim's underside, say): no working surface.
       ++d.narrow_pieces;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,9 @@ struct PartPipelineOptions {
   DesignRuleOptions rules;      ///< materials, wall, cycle, bore; depth and pitch if given
   MoldHalvesOptions halves;     ///< draw direction, parting plane, block
   double edge_pitches = 0.125;  ///< working-surface edge length (voxel size) in pitches: W/8
-  /// Parting clearance in pitches, used when halves.parting_clearance_mm is negative.
+  /// Faces closer than this to the parting plane are trimmed (mm); none: parting_clearance_pitches
+  /// × W. (It replaces halves.parting_clearance_mm.)
+  std::optional<double> parting_clearance_mm;
   double parting_clearance_pitches = 0.5;
   SurfacePipelineOptions surface;  ///< pattern, linking, margin, min radius (pitch from the rules)
   /// Mould block margin round the part (mm), used when halves.block is not given.

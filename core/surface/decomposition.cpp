@@ -287,7 +287,7 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
       throw InputError("the surface is closed (no boundary loop); a working surface must be open");
     OmegaSimpleOptions so;
     so.min_height_mm = o.min_height_fraction * o.omega_mm;
-    so.offset = o.offset_mm < 0 ? 0.5 * o.omega_mm : o.offset_mm;
+    so.offset = o.offset_mm.value_or(0.5 * o.omega_mm);
     const auto topo = omega_simple(leaf.mesh.mesh, bdm.distance, o.omega_mm, so);
     leaf.bdm = bdm.distance;
     leaf.max_bdm_mm = bdm.max_distance;

@@ -4,6 +4,7 @@
 /// that have holes cut into topological disks first (beyond the paper, whose §5.3 names holes as
 /// its limit).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,9 @@ namespace spiralcool {
 
 struct DecompositionOptions {
   double omega_mm = 20.0;  ///< ω, the level spacing of the topology test (= the pitch W)
-  /// The levels tested are offset + i·ω, i ≥ 0: the spiral's contours m + i·W. Negative: ω / 2,
-  /// the spiral's default margin.
-  double offset_mm = -1.0;
+  /// The levels tested are offset + i·ω, i ≥ 0: the spiral's contours m + i·W. None: ω / 2, the
+  /// spiral's default margin.
+  std::optional<double> offset_mm;
   int refine = 3;             ///< k of each region's own boundary-distance map
   int max_depth = 16;         ///< at most this many generations of splitting (a hard bound)
   int max_regions = 512;      ///< stop splitting once this many regions exist (a hard bound)

@@ -43,9 +43,9 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   const double W = o.pitch_mm;
   SpiralOptions arm_options = o;
   arm_options.pitch_mm = 2.0 * W;
-  arm_options.margin_mm = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  arm_options.margin_mm = o.margin();
   arm_options.finish_at_peak = false;
-  arm_options.min_island_height_mm = o.min_island_height_mm < 0 ? 0.25 * W : o.min_island_height_mm;
+  arm_options.min_island_height_mm = o.min_island_height();
   SpiralResult in = spiral(mesh, bdm, arm_options);
   FermatResult r;
   if (in.turns() == 0) return r;
@@ -168,10 +168,10 @@ FermatResult join_arms(const Mesh& mesh, const std::vector<double>& bdm, const S
 FermatResult winding_fermat(const Mesh& mesh, const std::vector<double>& bdm,
                             const SpiralOptions& o, const WindingFieldOptions& fo) {
   const double W = o.pitch_mm;
-  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  const double m = o.margin();
   const double P = 2.0 * W;
   WindingFieldOptions field_options = fo;
-  if (field_options.plateau_mm < 0) field_options.plateau_mm = 0.25 * W;
+  if (!field_options.plateau_mm) field_options.plateau_mm = 0.25 * W;
   const WindingField field = winding_field(mesh, bdm, field_options);
   const double peak = *std::max_element(bdm.begin(), bdm.end());
   // Arm A: u − 2W·θ from the inlet, where the seam crosses u = m. Arm B: the level W higher, half a

@@ -66,7 +66,7 @@ class Surface {
     bool found = false;
     int edge = -1;  // local edge (edge, edge + 1)
     double lambda = 0;
-    Vec3 position;
+    Vec3 position = Vec3::Zero();
     double score = 0;
   };
 
@@ -370,7 +370,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     throw InputError("spiral: the BDM has " + std::to_string(bdm.size()) + " values for " +
                      std::to_string(mesh.n_vertices()) + " vertices");
   const double W = o.pitch_mm;
-  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  const double m = o.margin();
   const double l_avg = average_edge_length(mesh);
 
   // The contour levels C_i = m + i·W that exist, each a single closed loop.
@@ -382,7 +382,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       // Extra loops around islands that rise less than min_island_height above the level are
       // ripples of the discrete map (see OmegaSimpleOptions): keep the longest loop. Islands that
       // rise higher are real branches, which only a decomposition can give their own spirals.
-      const double height = o.min_island_height_mm < 0 ? 0.25 * W : o.min_island_height_mm;
+      const double height = o.min_island_height();
       const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
                            .count_at_least(level.value, height);
       if (real > 1)

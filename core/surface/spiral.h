@@ -21,8 +21,8 @@ struct SurfacePoint {
 };
 
 struct SpiralOptions {
-  double pitch_mm = 20.0;   ///< W: distance between neighbouring turns (mm)
-  double margin_mm = -1.0;  ///< m: BDM value of the outermost turn (mm); negative = W / 2
+  double pitch_mm = 20.0;           ///< W: distance between neighbouring turns (mm)
+  std::optional<double> margin_mm;  ///< m: BDM value of the outermost turn (mm); none: W / 2
   double min_radius_mm =
       0.0;  ///< stop before a turn whose radius of curvature falls below this (mm); 0 = no limit
   /// After the innermost contour, a last partial turn towards the peak of the BDM (same pitch), so
@@ -41,8 +41,12 @@ struct SpiralOptions {
   /// nearest the previous turn's start.
   const std::vector<Vec3>* opposite_of = nullptr;
   /// Extra loops of a level around islands lower than this above it are ignored (BDM ripples);
-  /// negative: W / 4, the decomposition's rule (DecompositionOptions::min_height_fraction).
-  double min_island_height_mm = -1.0;
+  /// none: W / 4, the decomposition's rule (DecompositionOptions::min_height_fraction).
+  std::optional<double> min_island_height_mm;
+  /// The margin as used: margin_mm, or W / 2.
+  double margin() const { return margin_mm.value_or(0.5 * pitch_mm); }
+  /// The island height as used: min_island_height_mm, or W / 4.
+  double min_island_height() const { return min_island_height_mm.value_or(0.25 * pitch_mm); }
 };
 
 enum class SpiralEnd {

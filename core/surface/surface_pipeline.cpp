@@ -25,6 +25,28 @@ const char* to_string(SpiralEnd end) {
 }
 
 namespace {
+
+// The pipeline's own numbers, in pitches W where they scale with it.
+/// Segments of one axis closer than this (mm) are taken to cross.
+constexpr double kCrossingMm = 1e-3;
+/// Coverage sampling while candidates are ranked, in sub-triangles per pitch: coarse, since only
+/// their order matters.
+constexpr double kRankingSamplesPerPitch = 6.0;
+/// Coverage sampling of the surface as reported: fine enough for the 0.6·W band to about ±1 %.
+constexpr double kReportSamplesPerPitch = 10.0;
+/// Points farther apart than this along an axis count as on different turns: even the innermost
+/// turn, about W/2 round the peak, is ≈ πW long, so a point's own stretch is never its neighbour.
+constexpr double kTurnSeparationPitches = 3.0;
+/// A disqualified candidate (failed drag, crossing, crowded turns) scores this much lower: more
+/// than the whole range of the qualified ones' margins (−1 … 1).
+constexpr double kDisqualified = 2.0;
+/// The winding field's plateau round the peak, where θ is left undefined.
+constexpr double kWindingPlateauPitches = 0.25;
+/// The two winding fields tried with fixed boundary: an even climb, and a lane change over 3W.
+constexpr double kLaneChangePitches = 3.0;
+/// A winding spiral shorter than this is no channel (the spiral of §3 would not find room either).
+constexpr double kMinWindingLengthPitches = 2.0;
+
 /// The fields a spiral and a Fermat double spiral share, copied into a channel axis.
 template <class Result>
 ChannelAxis axis_from(const Result& r) {
@@ -42,7 +64,7 @@ ChannelAxis axis_from(const Result& r) {
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
   if (!(W > 0)) throw InputError("--pitch: " + std::to_string(W) + " mm; the pitch must be > 0");
-  const double margin = o.spiral.margin_mm < 0 ? 0.5 * W : o.spiral.margin_mm;
+  const double margin = o.spiral.margin();
   SurfaceDesign d;
   StageTimer timer(d.timing_ms);
   d.area_mm2 = surface_area(mesh);
@@ -67,7 +89,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   CoverageOptions region_coverage;
   region_coverage.radius_mm = o.coverage_radius * W;
   region_coverage.min_boundary_mm = 0.5 * W;
-  region_coverage.resolution_mm = W / 6.0;  // enough to rank candidates
+  region_coverage.resolution_mm = W / kRankingSamplesPerPitch;
   d.face_region.assign(mesh.n_faces(), 0);
   for (const Region& region : d.decomposition.regions) {
     RegionOutcome out;
@@ -101,7 +123,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
         }
       }
       a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
-      a.turn_gap_mm = min_turn_gap(a.points, 3.0 * W);
+      a.turn_gap_mm = min_turn_gap(a.points, kTurnSeparationPitches * W);
       const auto spacing = neighbour_spacing(a.points, a.bdm, W);
       a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
       a.neighbour_share = neighbour_share(a.points, spacing);
@@ -116,7 +138,9 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       const double margin =
           std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
       const bool crowded = o.min_turn_gap_mm > 0 && a.turn_gap_mm < o.min_turn_gap_mm;
-      return margin - (a.drag_failures > 0 || a.min_self_distance_mm < 1e-3 || crowded ? 2.0 : 0.0);
+      const bool disqualified =
+          a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
+      return margin - (disqualified ? kDisqualified : 0.0);
     };
     std::vector<ChannelAxis> found;
     if (o.pattern == Pattern::kFermat) {
@@ -151,16 +175,16 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
       if (o.linking != Linking::kDrag && room && !drag_passes) {
         // Even climb and lane change share their matrix: one factorisation for both.
         WindingFieldOptions wo;
-        wo.plateau_mm = 0.25 * W;
+        wo.plateau_mm = kWindingPlateauPitches * W;
         std::vector<WindingField> fields =
-            winding_fields(region.mesh.mesh, region.bdm, wo, {0.0, 3.0 * W});
+            winding_fields(region.mesh.mesh, region.bdm, wo, {0.0, kLaneChangePitches * W});
         wo.fix_boundary = false;
         fields.push_back(winding_field(region.mesh.mesh, region.bdm, wo));
         const char* names[] = {"winding, even climb", "winding, lane change",
                                "winding, free boundary"};
         for (size_t k = 0; k < fields.size(); ++k) {
           const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, fields[k], o.spiral);
-          if (s.turns() > 0 && s.length_mm > 2.0 * W) add(s, names[k]);
+          if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W) add(s, names[k]);
         }
       }
     }
@@ -191,33 +215,27 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   CoverageOptions co;
   co.radius_mm = o.coverage_radius * W;
   co.min_boundary_mm = 0.5 * W;
-  co.resolution_mm = W / 10.0;
+  co.resolution_mm = W / kReportSamplesPerPitch;
   std::vector<std::vector<Vec3>> axes;
   for (const auto& c : d.channels) axes.push_back(c.points);
   d.coverage = coverage(mesh, d.bdm.distance, axes, co);
 
-  auto check = [&](std::string name, double value, double limit, bool at_least,
-                   std::string channel) {
-    Check c{std::move(name),
-            value,
-            limit,
-            at_least ? ">=" : "<=",
-            at_least ? value >= limit : value <= limit,
-            std::move(channel)};
-    d.checks.push_back(std::move(c));
-  };
   int not_simple = 0;
   for (const auto& r : d.decomposition.regions) not_simple += !r.omega_simple;
-  check("regions_not_omega_simple", not_simple, 0, false, "");
+  d.checks.push_back(Check::at_most("regions_not_omega_simple", not_simple, 0));
   for (const auto& c : d.channels) {
     // Spacing between neighbouring turns needs two turns at least.
-    if (c.turns >= 2) check("turn_spacing", c.spacing_share, o.spacing_min_share, true, c.id);
+    if (c.turns >= 2)
+      d.checks.push_back(
+          Check::at_least("turn_spacing", c.spacing_share, o.spacing_min_share).on(c.id));
     // A crossing shows as a zero distance between segments that share no point.
-    check("self_distance_mm", c.min_self_distance_mm, 1e-3, true, c.id);
-    check("drag_failures", c.drag_failures, 0, false, c.id);
-    if (o.min_turn_gap_mm > 0) check("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm, true, c.id);
+    d.checks.push_back(
+        Check::at_least("self_distance_mm", c.min_self_distance_mm, kCrossingMm).on(c.id));
+    d.checks.push_back(Check::at_most("drag_failures", c.drag_failures, 0).on(c.id));
+    if (o.min_turn_gap_mm > 0)
+      d.checks.push_back(Check::at_least("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm).on(c.id));
   }
-  check("coverage", d.coverage.share(), o.min_coverage, true, "");
+  d.checks.push_back(Check::at_least("coverage", d.coverage.share(), o.min_coverage));
   timer.lap("checks");
   return d;
 }

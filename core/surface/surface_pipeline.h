@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/check.h"
 #include "core/mesh/mesh.h"
 #include "core/surface/axis_fairing.h"
 #include "core/surface/axis_quality.h"
@@ -77,16 +78,6 @@ struct ChannelAxis {
   /// the axis as written (tightest_radius(), what the fairing holds to the bend radius).
   double tightest_radius_mm = 0;
   double turn_gap_mm = 0;  ///< closest approach of neighbouring turns (min_turn_gap)
-};
-
-/// One verified property of the design, as listed in report.json's `checks`.
-struct Check {
-  std::string name;     ///< e.g. "regions_not_omega_simple", "turn_spacing", "coverage"
-  double value = 0;     ///< what was measured
-  double limit = 0;     ///< the bound it is held to
-  std::string compare;  ///< ">=" or "<=": how value must relate to limit
-  bool pass = true;
-  std::string channel;  ///< the channel it applies to, empty for the whole surface
 };
 
 /// What became of one region of the decomposition.

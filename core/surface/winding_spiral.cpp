@@ -119,7 +119,7 @@ std::vector<WindingField> winding_fields(const Mesh& mesh, const std::vector<dou
   const int nf = static_cast<int>(mesh.n_faces());
   w.theta.assign(nv, 0.0);
   w.corner_jump.assign(nf, 0);
-  w.peak = ridge_middle(mesh, u, o.plateau_mm < 0 ? 1.0 : o.plateau_mm);
+  w.peak = ridge_middle(mesh, u, o.plateau_mm.value_or(1.0));
   if (w.peak < 0) throw InputError("winding field: the surface has no interior vertex");
   // The seam runs down u's steepest edges, close to a gradient line, so that θ's jump lies across
   // the contours' direction, where θ varies anyway.
@@ -377,7 +377,7 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
     throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
   const double W = o.pitch_mm;
   WindingFieldOptions field_options = fo;
-  if (field_options.plateau_mm < 0) field_options.plateau_mm = 0.25 * W;
+  if (!field_options.plateau_mm) field_options.plateau_mm = 0.25 * W;
   const WindingField field = winding_field(mesh, u, field_options);
   return winding_spiral(mesh, u, field, o);
 }
@@ -387,7 +387,7 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
   if (!(o.pitch_mm > 0))
     throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
   const double W = o.pitch_mm;
-  const double m = o.margin_mm < 0 ? 0.5 * W : o.margin_mm;
+  const double m = o.margin();
 
   SpiralResult r;
   const double peak = *std::max_element(u.begin(), u.end());

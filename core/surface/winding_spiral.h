@@ -21,8 +21,8 @@ struct WindingFieldOptions {
   /// values let θ change quickly round the contours' bends, large ones spread it evenly.
   double smoothness = 0.05;
   /// θ winds round the middle of the ridge: the vertices whose u lies within this of the maximum
-  /// (mm); negative: a quarter of the pitch given to winding_spiral(), or 1 mm for winding_field().
-  double plateau_mm = -1.0;
+  /// (mm); none: a quarter of the pitch given to winding_spiral(), or 1 mm for winding_field().
+  std::optional<double> plateau_mm;
   /// θ on the boundary fixed to the arc-length fraction from the seam's foot, so the outermost turn
   /// climbs evenly round the boundary (as in §3); false: θ is free there too, and may gather its
   /// climb where the contours bend, which keeps neighbouring turns parallel on long, thin regions.

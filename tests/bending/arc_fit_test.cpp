@@ -22,6 +22,16 @@ std::vector<Vec3> helix(double R, double c, double turns, double step) {
   return p;
 }
 
+/// Places where the fitted tube breaks the bender's limits: bends below min_clr, straights between
+/// bends below min_straight, and a deviation over the tolerance.
+int broken_limits(const TubeFit& f, const FreeformOptions& o) {
+  int n = f.max_deviation_mm > o.tolerance_mm ? 1 : 0;
+  for (size_t i = 1; i <= f.path.bends(); ++i) n += f.path.clr[i] < o.min_clr_mm - 1e-9;
+  for (size_t i = 1; i + 1 < f.lra.rows.size(); ++i)
+    n += f.lra.rows[i].l < o.min_straight_mm - 1e-9;
+  return n;
+}
+
 }  // namespace
 
 TEST(ArcFit, HelixGetsItsOwnRadiusWithinTolerance) {
@@ -32,7 +42,7 @@ TEST(ArcFit, HelixGetsItsOwnRadiusWithinTolerance) {
   o.min_clr_mm = 36;
   o.tolerance_mm = 0.5;
   const TubeFit f = fit_freeform(helix(R, c, 3, 1.0), o);
-  EXPECT_TRUE(f.issues.empty());
+  EXPECT_EQ(broken_limits(f, o), 0);
   EXPECT_LE(f.max_deviation_mm, 0.5);
   ASSERT_GT(f.path.bends(), 10u);
   // Interior bends (not the two at the ends, whose arcs take a whole end straight).
@@ -45,7 +55,7 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
   FreeformOptions o;
   o.min_clr_mm = 30;
   const TubeFit f = fit_freeform(test::archimedes(a, b, 4, 1.0), o);
-  EXPECT_TRUE(f.issues.empty());
+  EXPECT_EQ(broken_limits(f, o), 0);
   EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
   // Curvature of r = a + bθ: (r² + 2b²) / (r² + b²)^(3/2); compare at each bend's point.
   for (size_t i = 2; i + 1 < f.path.bends(); ++i) {
@@ -57,19 +67,6 @@ TEST(ArcFit, PlanarSpiralFollowsItsCurvature) {
   }
   // Planar: every bend plane the same, so every rotation is 0 (or ±180 for an S).
   for (size_t i = 1; i + 1 < f.lra.rows.size(); ++i) EXPECT_NEAR(f.lra.rows[i].r, 0.0, 1e-6) << i;
-}
-
-TEST(ArcFit, TurnsTighterThanTheSmallestRadiusAreReportedWhereTheyAre) {
-  // A spiral whose inner turns have radii below 50 mm, with min_clr 50: every such bend is listed.
-  const FreeformOptions o{50.0, 0.0, 0.5};
-  const TubeFit f = fit_freeform(test::archimedes(20, 20 / (2 * M_PI), 4, 1.0), o);
-  ASSERT_FALSE(f.issues.empty());
-  for (const auto& issue : f.issues) {
-    if (issue.name != "min_clr") continue;
-    EXPECT_LT(issue.value, 50.0);
-    EXPECT_EQ(issue.at, f.path.points[issue.bend]);
-    EXPECT_LT(issue.at.head<2>().norm(), 60.0);  // inner turns only
-  }
 }
 
 TEST(ArcFit, BadAxesAreRefused) {

@@ -93,10 +93,13 @@ TEST(Legs, ClashesWithAnotherChannelAreReportedWithTheirPlace) {
   const auto routes = route_legs({a, b}, o, ob);
   const auto clashes = leg_clashes(routes, ob);
   bool found = false;
-  for (const LegClash& k : clashes) {
-    EXPECT_LT(k.distance_mm, k.limit_mm);
-    EXPECT_EQ(k.limit_mm, 15.0);
-    if (k.channel == "1" && k.what == "channel 2") found = true;
+  for (const Check& k : clashes) {
+    EXPECT_EQ(k.name, "leg_clearance");
+    EXPECT_FALSE(k.pass);
+    EXPECT_LT(k.value, k.limit);
+    EXPECT_EQ(k.limit, 15.0);
+    EXPECT_TRUE(k.at.has_value());
+    if (k.channel == "1" && k.to.rfind("channel 2 (", 0) == 0) found = true;
   }
   EXPECT_TRUE(found);
   // Alone, channel 1's legs keep clear of everything.

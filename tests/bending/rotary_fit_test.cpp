@@ -24,7 +24,6 @@ TEST(RotaryFit, ADieBentAxisComesBackAsItself) {
   const std::vector<Vec3> axis = sample_path(made, made_lra, 0.5);
   RotaryOptions o;  // one 36 mm die, clamp 36 mm, tolerance 0.5 mm
   const TubeFit fit = fit_rotary(axis, o);
-  EXPECT_TRUE(fit.issues.empty()) << fit.issues.size() << " issues";
   ASSERT_EQ(fit.path.bends(), 3u);
   for (size_t i = 1; i <= 3; ++i) {
     EXPECT_DOUBLE_EQ(fit.path.clr[i], 36.0);
@@ -48,13 +47,13 @@ TEST(RotaryFit, ASpiralIsReportedInfeasibleWithPlacesAndAlternatives) {
   EXPECT_FALSE(t.pass());
   EXPECT_LE(t.fit.max_deviation_mm, 0.5);
   int places = 0;
-  for (const TubeCheck& c : t.checks) {
-    if (c.name != "tube_min_straight" || !c.has_at) continue;
+  for (const Check& c : t.checks) {
+    if (c.name != "tube_min_straight" || !c.at) continue;
     ++places;
     EXPECT_FALSE(c.pass);
     EXPECT_LT(c.value, 36.0);
     EXPECT_EQ(c.limit, 36.0);
-    EXPECT_LT(point_polyline_distance(c.at, axis), 2.0);  // the middle of a chord, near the axis
+    EXPECT_LT(point_polyline_distance(*c.at, axis), 2.0);  // the middle of a chord, near the axis
   }
   EXPECT_GT(places, 10);
   for (size_t i = 1; i <= t.fit.path.bends(); ++i) EXPECT_DOUBLE_EQ(t.fit.path.clr[i], 36.0);
