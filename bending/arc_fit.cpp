@@ -4,13 +4,45 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <tuple>
 
 #include "core/errors.h"
 #include "core/geometry.h"
 
 namespace spiralcool {
+
+namespace {
+
+// The fit's own numbers.
+/// An arc of the spline is accepted only this much above min_clr: the room fillet_lengths() needs
+/// to shrink neighbouring arcs whose tangents overlap without going below min_clr.
+constexpr double kArcRadiusMargin = 1.04;
+/// A spline interval that misses is shortened by this factor and tried again.
+constexpr double kIntervalShrink = 0.75;
+/// The shortest interval between tangent points (mm): below it the axis' own kinks would set arcs.
+constexpr double kMinTangentSpacingMm = 2.0;
+/// Tangents at the spline's points are chords over ± this much axis (mm).
+constexpr double kTangentChordMm = 4.0;
+/// The fits follow the axis averaged over ± this much of its length (mm)…
+constexpr double kSmoothingWindowMm = 6.0;
+/// …no point moved by more than the tolerance over this.
+constexpr double kSmoothingShiftDivisor = 3.0;
+/// The deviation is measured on the centre line sampled at this share of the tolerance (a chord
+/// of 0.1·tolerance sags by far less than the tolerance).
+constexpr double kDeviationSampleShare = 0.1;
+/// Cells of the segment grids, in tolerances: distances up to this are exact.
+constexpr double kGridCellTolerances = 4.0;
+/// The share of the tolerance each spline interval may use, from the first try down to the last,
+/// tightened by this factor each time.
+constexpr double kFirstShare = 0.8, kLastShare = 0.15, kShareStep = 0.7;
+/// Douglas–Peucker chord tolerances tried, each this factor tighter.
+constexpr int kChordAttempts = 8;
+constexpr double kChordStep = 0.7;
+/// Consecutive axis points closer than this (mm) are duplicates.
+constexpr double kDuplicateMm = 1e-6;
+/// Consecutive axis segments turning by more than this (degrees) reverse the axis.
+constexpr double kReversalDeg = 179.0;
+
+}  // namespace
 
 bool crossing_ahead(const Vec3& q0, const Vec3& t0, const Vec3& q1, const Vec3& t1, Vec3& x) {
   const Vec3 w = q0 - q1;
@@ -246,7 +278,7 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
   auto index_at = [&](double s) {
     return static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), s) - cum.begin());
   };
-  const double L = al.length(), min_spacing = std::min(2.0, 0.5 * L);
+  const double L = al.length(), min_spacing = std::min(kMinTangentSpacingMm, 0.5 * L);
   std::vector<Vec3> v = {axis.front()};
   std::vector<double> t = {0.0};
   double s = 0;
@@ -262,15 +294,14 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
       const bool arc = arc_between(q0, t0, q1, t1, x, tl);
       const double dev = interval_deviation(axis, index_at(s), index_at(s1), q0, q1, arc, x, tl);
       // A longer interval turns more gently through the same tangents: too tight an arc is
-      // shortened, like one too far from the axis. The few per cent above the limit leave room
-      // for fillet_lengths(), which shrinks neighbouring arcs whose tangents overlap.
+      // shortened, like one too far from the axis.
       double radius = std::numeric_limits<double>::infinity();
       if (arc) {
         const double ang =
             std::acos(std::clamp((x - q0).normalized().dot((q1 - x).normalized()), -1.0, 1.0));
         if (ang > 1e-12) radius = tl / std::tan(0.5 * ang);
       }
-      if ((dev <= within && radius >= 1.04 * min_clr) || step <= min_spacing) {
+      if ((dev <= within && radius >= kArcRadiusMargin * min_clr) || step <= min_spacing) {
         if (arc) {
           v.push_back(x);
           t.push_back(tl);
@@ -278,7 +309,7 @@ std::pair<std::vector<Vec3>, std::vector<double>> tangent_spline(const std::vect
         s = s1;
         break;
       }
-      step = std::max(min_spacing, 0.75 * step);
+      step = std::max(min_spacing, kIntervalShrink * step);
     }
   }
   v.push_back(axis.back());
@@ -301,7 +332,7 @@ std::vector<Vec3> without_straight_vertices(const std::vector<Vec3>& v) {
 ArcSpline arc_spline(const std::vector<Vec3>& smooth, double max_spacing, double within,
                      double min_clr) {
   const ArcLength arc_length(smooth);
-  auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, within, min_clr, 4.0);
+  auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, within, min_clr, kTangentChordMm);
   return {std::move(v), std::move(t)};
 }
 
@@ -334,12 +365,12 @@ void check_axis(const std::vector<Vec3>& axis) {
   for (size_t i = 0; i < axis.size(); ++i) {
     if (!axis[i].allFinite())
       throw InputError("point " + std::to_string(i) + ": not a finite coordinate");
-    if (i > 0 && (axis[i] - axis[i - 1]).norm() < 1e-6)
+    if (i > 0 && (axis[i] - axis[i - 1]).norm() < kDuplicateMm)
       throw InputError("point " + std::to_string(i) + ": duplicates the point before it");
     if (i > 1) {
       const Vec3 u0 = (axis[i - 1] - axis[i - 2]).normalized(),
                  u1 = (axis[i] - axis[i - 1]).normalized();
-      if (u0.dot(u1) < std::cos(179.0 * M_PI / 180.0))
+      if (u0.dot(u1) < std::cos(kReversalDeg * M_PI / 180.0))
         throw InputError("point " + std::to_string(i - 1) +
                          ": the axis reverses, sharper than any bend radius");
     }
@@ -348,12 +379,13 @@ void check_axis(const std::vector<Vec3>& axis) {
 
 std::vector<Vec3> smoothed_axis(const std::vector<Vec3>& axis, double tolerance_mm) {
   // The axis of a spiral carries kinks a few mm long (mesh-edge crossings, turn starts) that no
-  // bender should follow: averaged over ±6 mm, each point kept within a third of the tolerance.
-  return smoothed_within(axis, 6.0, tolerance_mm / 3.0);
+  // bender should follow.
+  return smoothed_within(axis, kSmoothingWindowMm, tolerance_mm / kSmoothingShiftDivisor);
 }
 
 struct AxisGauge::Impl {
-  Impl(const std::vector<Vec3>& a, double tol) : axis(a), tolerance_mm(tol), grid(a, 4.0 * tol) {}
+  Impl(const std::vector<Vec3>& a, double tol)
+      : axis(a), tolerance_mm(tol), grid(a, kGridCellTolerances * tol) {}
   const std::vector<Vec3>& axis;
   double tolerance_mm;
   SegmentGrid grid;
@@ -373,9 +405,10 @@ TubeFit AxisGauge::measure(TubePath path, double setting) const {
   fit.path = std::move(path);
   fit.lra = lra_from_path(fit.path);
   // Exact deviation both ways: the centre line sampled finely against the axis polyline, and the
-  // axis points against the sampled centre line (a chord of 0.1·tolerance sags by far less).
-  const std::vector<Vec3> line = sample_path(fit.path, fit.lra, 0.1 * tolerance_mm);
-  const SegmentGrid line_grid(line, 4.0 * tolerance_mm);
+  // axis points against the sampled centre line.
+  const std::vector<Vec3> line =
+      sample_path(fit.path, fit.lra, kDeviationSampleShare * tolerance_mm);
+  const SegmentGrid line_grid(line, kGridCellTolerances * tolerance_mm);
   for (const Vec3& q : line)
     fit.max_deviation_mm = std::max(fit.max_deviation_mm, impl_->grid.distance(q));
   for (size_t i = 0; i < axis.size(); ++i) {
@@ -437,9 +470,9 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
   // Tightened until within the tolerance with no bend below min_clr (a tighter share moves the
   // tangent points, and with them the places where neighbouring arcs crowd each other).
-  for (double share = 0.8; share > 0.15; share *= 0.7) {
-    auto [v, t] =
-        tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm, o.min_clr_mm, 4.0);
+  for (double share = kFirstShare; share > kLastShare; share *= kShareStep) {
+    auto [v, t] = tangent_spline(smooth, arc_length, max_spacing, share * o.tolerance_mm,
+                                 o.min_clr_mm, kTangentChordMm);
     TubeFit fit = measure_lengths(v, t, share);
     const bool clean = fit.max_deviation_mm <= o.tolerance_mm && tight(fit) == 0;
     consider(std::move(fit));
@@ -449,7 +482,7 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
   // than the smallest radius.
   const bool spline_clean = best.max_deviation_mm <= o.tolerance_mm && tight(best) == 0;
   double chord = 0.5 * o.tolerance_mm;
-  for (int attempt = 0; attempt < 8 && !spline_clean; ++attempt, chord *= 0.7) {
+  for (int attempt = 0; attempt < kChordAttempts && !spline_clean; ++attempt, chord *= kChordStep) {
     std::vector<Vec3> v;
     for (size_t i : simplify(smooth, chord)) v.push_back(smooth[i]);
     TubeFit fit = measure(v, chord);

@@ -27,6 +27,18 @@ Vec3 barycentric_in_face(const Mesh& mesh, OpenMesh::FaceHandle f, const Vec3& p
 namespace {
 
 constexpr double kOnEdge = 1e-12;  // barycentric coordinate below which a point is on an edge
+/// A ghost within this share of the plane's scale of a corner is taken to pass through it.
+constexpr double kGhostEps = 1e-12;
+/// Without a dragger, a point is dragged towards one this far (mm) up the face's gradient.
+constexpr double kGradientReachMm = 1e6;
+/// A drag that has not reached its target after this many faces has lost its way.
+constexpr int kMaxDragSteps = 4096;
+/// The radius gauge's circle runs through points this share of a turn apart either side
+/// (≈ 30°): wide enough that the BDM's ripples (a few hundredths of a mm) do not pass for
+/// curvature.
+constexpr size_t kTurnShareDivisor = 12;
+/// The last, partial turn ends this many pitches below the peak value.
+constexpr double kPeakStopPitches = 0.05;
 
 /// Flattened face data and the dragging of §3.2.
 class Surface {
@@ -79,7 +91,7 @@ class Surface {
     const Vec3 dir = dragger - p;
     const Vec3 m = dir.cross(n);
     Ghost best;
-    const double eps = 1e-12 * dir.norm() * std::sqrt(n.norm());
+    const double eps = kGhostEps * dir.norm() * std::sqrt(n.norm());
     if (m.squaredNorm() == 0.0) return best;
     const Vec3 P[3] = {a, b, d};
     for (int i = 0; i < 3; ++i) {
@@ -154,8 +166,8 @@ class Surface {
   /// surface or runs out of steps; p is then the last position reached.
   bool walk(SurfacePoint& p, const Vec3* dragger_or_null, double target) const {
     int previous = -1;
-    const double reach = 1e6;  // a "dragger" far up the gradient, in mm
-    for (int step = 0; step < 4096; ++step) {
+    const double reach = kGradientReachMm;
+    for (int step = 0; step < kMaxDragSteps; ++step) {
       const double vp = value(p);
       if (vp >= target) return true;
       const Vec3 dragger = dragger_or_null
@@ -343,11 +355,9 @@ std::vector<Vec3> positions(const std::vector<SurfacePoint>& points) {
   return p;
 }
 
-// q samples ≈ 30° apart: wide enough that the BDM's small ripples (a few hundredths of a mm) do
-// not pass for curvature.
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to) {
   const size_t n = to - from;
-  const size_t q = std::max<size_t>(1, n / 12);
+  const size_t q = std::max<size_t>(1, n / kTurnShareDivisor);
   double r_min = std::numeric_limits<double>::infinity();
   for (size_t j = from + q; j + q < to; ++j) {
     r_min =
@@ -470,7 +480,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
       // Too tight to bend: keep the turn up to where its radius (over ±30°) first falls below the
       // limit, and end there.
-      const size_t q = std::max<size_t>(1, (r.points.size() - first) / 12);
+      const size_t q = std::max<size_t>(1, (r.points.size() - first) / kTurnShareDivisor);
       const size_t tight = first_tighter_than(r.points, first, r.points.size(), q, o.min_radius_mm);
       const size_t keep = tight > first + q ? tight : first + 1;
       r.points.resize(keep);
@@ -503,7 +513,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       if (peak < 0 || bdm[v.idx()] > bdm[peak] || (bdm[v.idx()] == bdm[peak] && v.idx() < peak))
         peak = v.idx();
   }
-  const double stop = 0.05 * W;  // a partial turn ends this far below the peak value
+  const double stop = kPeakStopPitches * W;
   const Vec3 peak_point = mesh.point(mesh.vertex_handle(peak));
   const Loop& last = loops.back();
   const double last_value = levels.back().value;
@@ -547,7 +557,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       r.points.push_back(p);
       r.bdm.push_back(surface.value(p));
     }
-    const size_t q = std::max<size_t>(1, n_last / 12);
+    const size_t q = std::max<size_t>(1, n_last / kTurnShareDivisor);
     const size_t built = r.points.size();
     const size_t keep = o.min_radius_mm > 0
                             ? first_tighter_than(r.points, first, built, q, o.min_radius_mm)
