@@ -96,9 +96,9 @@ Leg leg_out(const Vec3& end, const Vec3& heading, const Vec3& direction, const L
     for (int k = 0; k < pieces; ++k) {
       const double a = angle / pieces;
       const Vec3 next = Eigen::AngleAxisd(a, n) * t;
-      const double tl = o.radius_mm * std::tan(0.5 * a);
+      const double tl = o.bend_radius_mm * std::tan(0.5 * a);
       leg.path.points.push_back(at + tl * t);
-      leg.path.clr.push_back(o.radius_mm);
+      leg.path.clr.push_back(o.bend_radius_mm);
       at = leg.path.points.back() + tl * next;
       t = next;
     }
@@ -302,7 +302,7 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
         for (int variant = 0; variant < 7 && !clear; ++variant) {
           const int via = (variant + 1) / 2;
           if (via > 0 && vias[via].norm() == 0) continue;
-          const double run = via_mm + (variant > 0 && variant % 2 == 0 ? o.radius_mm : 0.0);
+          const double run = via_mm + (variant > 0 && variant % 2 == 0 ? o.bend_radius_mm : 0.0);
           const Leg leg = leg_out(end, heading, dir, o, vias[via], run);
           std::vector<Check> found;
           const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;

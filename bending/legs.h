@@ -23,7 +23,7 @@
 namespace spiralcool {
 
 struct LegOptions {
-  double radius_mm = 40;          ///< the leg's bend radius (≥ the bender's smallest)
+  double bend_radius_mm = 40;     ///< the legs' bend radius: bend_radius_mm() of the tube options
   std::array<double, 6> block{};  ///< the mould block [xmin, ymin, zmin, xmax, ymax, zmax]
   double step_mm = 1.0;           ///< sampling of the leg's centre line
   double heading_mm = 2.0;        ///< the end's heading: differences over this much axis

@@ -172,7 +172,7 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
     TubeOptions q = o;
     q.process = BendProcess::kFreeform;
     q.fit.tolerance_mm = o.rotary.tolerance_mm;
-    q.fit.min_clr_mm = *std::min_element(o.rotary.dies_mm.begin(), o.rotary.dies_mm.end());
+    q.fit.min_clr_mm = bend_radius_mm(o);
     TubeAlternative a{"process", 0,
                       "the freeform process, radii from " + mm(q.fit.min_clr_mm) + " mm", 0, 0};
     if (passes(axis, q, a)) out.push_back(a);

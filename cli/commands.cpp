@@ -153,7 +153,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   o.refine = f.refine;
   o.spiral.pitch_mm = f.pitch_mm;
   if (f.margin_mm >= 0) o.spiral.margin_mm = f.margin_mm;
-  o.spiral.min_radius_mm = f.min_radius_mm;
+  o.spiral.bend_radius_mm = f.min_radius_mm;
   o.pattern = f.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
   o.linking = f.linking == "drag"      ? Linking::kDrag
               : f.linking == "winding" ? Linking::kWinding
@@ -305,11 +305,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
                                                  : Linking::kBest;
   o.surface.spiral.margin_mm = job.margin_mm;
   // No turn tighter than the bender's smallest radius: the freeform minimum, or the smallest die.
-  const std::vector<double> dies = job.dies();
-  const double bend_radius = job.bender_process == "rotary-draw"
-                                 ? *std::min_element(dies.begin(), dies.end())
-                                 : job.min_clr();
-  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, bend_radius);
+  const double bend_radius = bend_radius_mm(tube_options_of(job));
+  o.surface.spiral.bend_radius_mm = std::max(job.min_radius_mm, bend_radius);
   o.surface.min_turn_gap_mm = job.tube_od_mm + job.min_tube_gap_mm;
   o.block_margin_mm = job.block_margin_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
@@ -369,7 +366,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   bo.tube = tube_options;
   bo.legs.block = d.block;
   // Legs are exact arcs, not fitted: the bender's own radius (the smallest die on rotary-draw).
-  bo.legs.radius_mm = bend_radius;
+  bo.legs.bend_radius_mm = bend_radius;
   // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
   // free-form one a short straight.
   bo.via_mm = job.bender_process == "rotary-draw" ? job.clamp() : 0.25 * bend_radius;

@@ -59,16 +59,16 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
                         const FairingOptions& o) {
   FairingResult out;
   out.points = axis;
-  const double target = o.margin * o.min_radius_mm;
-  if (!(o.min_radius_mm > 0) || axis.size() < 3) return out;
+  const double target = o.margin * o.bend_radius_mm;
+  if (!(o.bend_radius_mm > 0) || axis.size() < 3) return out;
   std::vector<Vec3> a = resampled(axis, o.step_mm);
   const size_t n = a.size(), k = scale_steps(o.scale_mm, o.step_mm);
   double h = 0;
   for (size_t i = 1; i < n; ++i) h += (a[i] - a[i - 1]).norm();
   h /= static_cast<double>(n - 1);
   std::vector<double> r = radii(a, k);
-  out.min_radius_mm = *std::min_element(r.begin(), r.end());
-  if (out.min_radius_mm >= o.min_radius_mm) return out;  // bendable as laid
+  out.tightest_radius_mm = *std::min_element(r.begin(), r.end());
+  if (out.tightest_radius_mm >= o.bend_radius_mm) return out;  // bendable as laid
 
   // Smoothing spline: Σ w_i |p_i − a_i|² + Σ |p_{i−1} − 2 p_i + p_{i+1}|², whose smoothing length
   // is h · w^(−1/4). Each point carries its own length, which grows where the result is still
@@ -102,7 +102,7 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
       for (size_t j = lo; j <= hi; ++j) grown[j] = std::max(grown[j], 1.5 * length[i]);
     }
     if (!tight) break;
-    for (double& l : grown) l = std::min(l, o.max_length_radii * o.min_radius_mm);
+    for (double& l : grown) l = std::min(l, o.max_length_radii * o.bend_radius_mm);
     length = grown;
     Eigen::SparseMatrix<double> A = bend;
     Eigen::MatrixX3d rhs = data;
@@ -129,7 +129,7 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   // bendable run (a point's circle reaches k points either side of it).
   std::vector<char> bad(n, 0);
   for (size_t i = 0; i < n; ++i)
-    if (r[i] < o.min_radius_mm)
+    if (r[i] < o.bend_radius_mm)
       for (size_t j = i > k ? i - k : 0; j <= std::min(n - 1, i + k); ++j) bad[j] = 1;
   size_t best_from = 0, best_to = 0;
   for (size_t i = 0; i < n;) {
@@ -152,7 +152,7 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
     face = std::vector<int>(face.begin() + best_from, face.begin() + best_to);
     a = std::vector<Vec3>(a.begin() + best_from, a.begin() + best_to);
   }
-  out.min_radius_mm = *std::min_element(r.begin(), r.end());
+  out.tightest_radius_mm = *std::min_element(r.begin(), r.end());
   out.points = p;
   const size_t m = p.size();
   out.bdm.assign(m, 0.0);

@@ -17,11 +17,12 @@
 namespace spiralcool {
 
 struct FairingOptions {
-  double min_radius_mm = 0;  ///< no circle through points scale_mm apart tighter than this (0: off)
-  double margin = 1.08;      ///< aims this much looser, so arcs fitted later keep above min_radius
-  double step_mm = 1.0;      ///< the faired axis is sampled at this spacing
-  double scale_mm = 4.0;     ///< radius measured by the circle through points this far either side
-  int max_iterations = 40;   ///< each stiffens the tight stretches further (smoothing × 1.5)
+  double bend_radius_mm =
+      0;                    ///< no circle through points scale_mm apart tighter than this (0: off)
+  double margin = 1.08;     ///< aims this much looser, so arcs fitted later keep above min_radius
+  double step_mm = 1.0;     ///< the faired axis is sampled at this spacing
+  double scale_mm = 4.0;    ///< radius measured by the circle through points this far either side
+  int max_iterations = 40;  ///< each stiffens the tight stretches further (smoothing × 1.5)
   /// Smoothing reaches at most this many min_radius along the axis: enough to round a U-turn,
   /// not so much that a whole spiral turn is pulled straight across its region.
   double max_length_radii = 1.2;
@@ -33,8 +34,8 @@ struct FairingResult {
   bool changed = false;      ///< false: the axis was bendable as laid and is returned as it was
   double max_shift_mm = 0;   ///< largest move of a point from where it was on the laid axis
   Vec3 max_shift_at = Vec3::Zero();
-  double min_radius_mm = 0;  ///< tightest circle radius left (at scale_mm); ≥ min_radius unless
-                             ///< the iterations ran out
+  /// Tightest circle radius left (at scale_mm); ≥ bend_radius_mm unless the iterations ran out.
+  double tightest_radius_mm = 0;
   int iterations = 0;
   /// Where smoothing within its reach could not make a stretch bendable — a turn too narrow for
   /// the radius, the spiral's innermost end — the stretch is dropped, and `points` is the longest
@@ -49,7 +50,7 @@ struct FairingResult {
 double tightest_radius(const std::vector<Vec3>& axis, double scale_mm);
 
 /// Fairs `axis` (on `mesh`, whose per-vertex BDM is `bdm`) so that no stretch is tighter than
-/// options.min_radius_mm. `surface` must be built on `mesh`.
+/// options.bend_radius_mm. `surface` must be built on `mesh`.
 FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
                         const ClosestPointQuery& surface, const std::vector<Vec3>& axis,
                         const FairingOptions& options);

@@ -73,7 +73,7 @@ FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const Spir
 
 namespace {
 /// Joins two arms that run from the outside in, ending on one contour at opposite points, by an
-/// S-turn; while the S-turn is tighter than min_radius_mm both arms give up their innermost turn.
+/// S-turn; while the S-turn is tighter than bend_radius_mm both arms give up their innermost turn.
 FermatResult join_arms(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o,
                        SpiralResult in, SpiralResult out) {
   const double W = o.pitch_mm;
@@ -132,8 +132,8 @@ FermatResult join_arms(const Mesh& mesh, const std::vector<double>& bdm, const S
     for (const auto& p : s_turn) s_positions.push_back(p.position);
     s_positions.push_back(b);
     const double radius = tightest_radius(s_positions, 0.25 * W);
-    if (o.min_radius_mm > 0 && radius < o.min_radius_mm && turns > 1) continue;
-    if (o.min_radius_mm > 0 && radius < o.min_radius_mm) return FermatResult();
+    if (o.bend_radius_mm > 0 && radius < o.bend_radius_mm && turns > 1) continue;
+    if (o.bend_radius_mm > 0 && radius < o.bend_radius_mm) return FermatResult();
 
     r.turns = turns;
     r.s_turn_radius_mm = std::isfinite(radius) ? radius : 0.0;

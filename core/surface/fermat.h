@@ -32,7 +32,7 @@ struct FermatResult {
 /// (margin m, default W/2); the out-going arm is the same spiral started, on every contour, half
 /// the contour's length away from the first arm's start. Both stop on the same innermost contour,
 /// at opposite points, which a Hermite S-curve projected onto the surface joins; while the S-turn
-/// is tighter than min_radius_mm both arms give up their innermost turn. Options are the spiral's;
+/// is tighter than bend_radius_mm both arms give up their innermost turn. Options are the spiral's;
 /// `pitch_mm` is the spacing W between neighbouring arms. \throw as spiral().
 FermatResult fermat(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& options);
 

@@ -367,9 +367,9 @@ double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size
 }
 
 size_t first_tighter_than(const std::vector<SurfacePoint>& pts, size_t from, size_t to, size_t q,
-                          double min_radius_mm) {
+                          double bend_radius_mm) {
   for (size_t j = from + q; j + q < to; ++j)
-    if (min_circle_radius(pts, j - q, j + q + 1) < min_radius_mm) return j;
+    if (min_circle_radius(pts, j - q, j + q + 1) < bend_radius_mm) return j;
   return to;
 }
 
@@ -477,11 +477,12 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       r.bdm.push_back(j == 0 ? levels[i].value : surface.value(p));
     }
     const double radius = min_circle_radius(r.points, first, r.points.size());
-    if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
+    if (o.bend_radius_mm > 0 && radius < o.bend_radius_mm) {
       // Too tight to bend: keep the turn up to where its radius (over ±30°) first falls below the
       // limit, and end there.
       const size_t q = std::max<size_t>(1, (r.points.size() - first) / kTurnShareDivisor);
-      const size_t tight = first_tighter_than(r.points, first, r.points.size(), q, o.min_radius_mm);
+      const size_t tight =
+          first_tighter_than(r.points, first, r.points.size(), q, o.bend_radius_mm);
       const size_t keep = tight > first + q ? tight : first + 1;
       r.points.resize(keep);
       r.bdm.resize(keep);
@@ -533,7 +534,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       }
       r.min_turn_radius_mm = min_circle_radius(r.points, 0, r.points.size());
       r.end_value_mm = last_value;
-      if (o.min_radius_mm > 0 && r.min_turn_radius_mm < o.min_radius_mm) {
+      if (o.bend_radius_mm > 0 && r.min_turn_radius_mm < o.bend_radius_mm) {
         r = SpiralResult();
         r.end = SpiralEnd::kMinRadius;
       }
@@ -559,8 +560,8 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     }
     const size_t q = std::max<size_t>(1, n_last / kTurnShareDivisor);
     const size_t built = r.points.size();
-    const size_t keep = o.min_radius_mm > 0
-                            ? first_tighter_than(r.points, first, built, q, o.min_radius_mm)
+    const size_t keep = o.bend_radius_mm > 0
+                            ? first_tighter_than(r.points, first, built, q, o.bend_radius_mm)
                             : built;
     r.points.resize(keep);
     r.bdm.resize(keep);

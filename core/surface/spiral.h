@@ -23,7 +23,7 @@ struct SurfacePoint {
 struct SpiralOptions {
   double pitch_mm = 20.0;           ///< W: distance between neighbouring turns (mm)
   std::optional<double> margin_mm;  ///< m: BDM value of the outermost turn (mm); none: W / 2
-  double min_radius_mm =
+  double bend_radius_mm =
       0.0;  ///< stop before a turn whose radius of curvature falls below this (mm); 0 = no limit
   /// After the innermost contour, a last partial turn towards the peak of the BDM (same pitch), so
   /// the middle of the region is covered; false: end on the innermost contour as the paper does.
@@ -52,7 +52,7 @@ struct SpiralOptions {
 enum class SpiralEnd {
   kNoContour,         ///< the surface is narrower than the margin: no turn at all
   kInnermostContour,  ///< the next contour vanished
-  kMinRadius,         ///< the next turn would be tighter than min_radius_mm
+  kMinRadius,         ///< the next turn would be tighter than bend_radius_mm
   kPeak,              ///< a last, partial turn ran from the innermost contour up to the peak
   kFermatCentre,      ///< a Fermat double spiral: both arms end on one contour, joined by an S-turn
 };
@@ -92,9 +92,9 @@ std::vector<Vec3> positions(const std::vector<SurfacePoint>& points);
 double min_circle_radius(const std::vector<SurfacePoint>& pts, size_t from, size_t to);
 
 /// Index of the first point j in pts[from + q, to − q) whose circle through j − q, j, j + q is
-/// tighter than min_radius_mm — where a turn stops being bendable — or `to` when there is none.
+/// tighter than bend_radius_mm — where a turn stops being bendable — or `to` when there is none.
 size_t first_tighter_than(const std::vector<SurfacePoint>& pts, size_t from, size_t to, size_t q,
-                          double min_radius_mm);
+                          double bend_radius_mm);
 
 /// Barycentric coordinates of p with respect to face f's corners (mesh.fv_range order), for a point
 /// on or very near the face; clamped to the triangle.

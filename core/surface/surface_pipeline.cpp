@@ -105,10 +105,10 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     std::unique_ptr<ClosestPointQuery> on_region;
     auto measure = [&](ChannelAxis a, const char* linking) {
       a.linking = linking;
-      if (o.spiral.min_radius_mm > 0) {
+      if (o.spiral.bend_radius_mm > 0) {
         if (!on_region) on_region = std::make_unique<ClosestPointQuery>(region.mesh.mesh);
         FairingOptions fo;
-        fo.min_radius_mm = o.spiral.min_radius_mm;
+        fo.bend_radius_mm = o.spiral.bend_radius_mm;
         FairingResult f = fair_axis(region.mesh.mesh, region.bdm, *on_region, a.points, fo);
         if (f.changed) {
           a.faired = true;

@@ -421,9 +421,9 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
     const size_t from = r.turn_start[k];
     const size_t to = k + 1 < r.turn_start.size() ? r.turn_start[k + 1] + 1 : r.points.size();
     const double radius = min_circle_radius(r.points, from, to);
-    if (o.min_radius_mm > 0 && radius < o.min_radius_mm) {
+    if (o.bend_radius_mm > 0 && radius < o.bend_radius_mm) {
       const size_t q = std::max<size_t>(1, (to - from) / 12);
-      const size_t tight = first_tighter_than(r.points, from, to, q, o.min_radius_mm);
+      const size_t tight = first_tighter_than(r.points, from, to, q, o.bend_radius_mm);
       const size_t keep = tight > from + q ? tight : from + 1;
       r.points.resize(keep);
       r.bdm.resize(keep);

@@ -93,7 +93,7 @@ LevelTrace trace_level(const Mesh& mesh, const std::vector<double>& bdm, const W
 
 /// The spiral u − W·θ ≡ m (mod W) traced face by face from the seam's crossing of u = m (the
 /// inlet) towards the peak; a turn ends where the curve crosses the seam. It ends 0.05·W below
-/// the peak's value, or before a turn whose radius falls below min_radius_mm. Options as spiral();
+/// the peak's value, or before a turn whose radius falls below bend_radius_mm. Options as spiral();
 /// align_turns, opposite_of and face_mask do not apply. drag_failures counts traces that stopped on
 /// a degenerate face (should be 0).
 SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& bdm,

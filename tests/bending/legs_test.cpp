@@ -12,7 +12,7 @@ using namespace spiralcool;
 namespace {
 LegOptions block_options() {
   LegOptions o;
-  o.radius_mm = 40;
+  o.bend_radius_mm = 40;
   o.block = {-100, -100, -50, 100, 100, 100};
   o.stub_mm = 20;
   return o;
@@ -119,7 +119,7 @@ TEST(Legs, AnEndIsShortenedUntilItsLegKeepsClear) {
   };
   ChannelTubesOptions o;
   o.legs = block_options();
-  o.legs.radius_mm = 36;
+  o.legs.bend_radius_mm = 36;
   o.legs.block = {-200, -200, -50, 400, 200, 100};
   const std::vector<ChannelTubeInput> in = {
       {"1", line({0, 0, 0}, {300, 0, 0}), Vec3::UnitZ(), false},
@@ -152,7 +152,7 @@ TEST(Legs, EndsOnTheBoundaryLeaveThroughTheNearestSide) {
     axis.emplace_back(150.0 - i, 15.0 * std::sin(i * M_PI / 100), 0);  // radius ≥ 67 mm
   ChannelTubesOptions o;
   o.legs = block_options();
-  o.legs.radius_mm = 36;
+  o.legs.bend_radius_mm = 36;
   o.legs.block = {-100, -200, -50, 200, 200, 100};
   const auto tubes = design_channel_tubes({{"f", axis, Vec3::UnitZ(), true}}, o);
   ASSERT_EQ(tubes.size(), 1u);
@@ -170,7 +170,7 @@ TEST(Legs, AnEndNoShorteningClearsKeepsItsLengthAndIsReported) {
   for (int i = 0; i <= 200; ++i) axis.emplace_back(i, 0, 0);
   ChannelTubesOptions o;
   o.legs = block_options();
-  o.legs.radius_mm = 36;
+  o.legs.bend_radius_mm = 36;
   o.legs.block = {-100, -100, -50, 300, 100, 100};
   KeepOut lid;
   lid.kind = KeepOut::Kind::kBox;

@@ -29,7 +29,7 @@ struct Faired {
   FairingResult fair(const std::vector<Vec3>& axis, double radius) {
     const ClosestPointQuery q(mesh);
     FairingOptions o;
-    o.min_radius_mm = radius;
+    o.bend_radius_mm = radius;
     return fair_axis(mesh, bdm, q, axis, o);
   }
 };
@@ -46,7 +46,7 @@ TEST(AxisFairing, SquareCornersBecomeFilletsOfTheRadius) {
   const FairingResult r = f.fair(laid, R);
   ASSERT_TRUE(r.changed);
   EXPECT_FALSE(r.cut);
-  EXPECT_GE(r.min_radius_mm, R);
+  EXPECT_GE(r.tightest_radius_mm, R);
   EXPECT_GE(tightest_radius(r.points, FairingOptions().scale_mm), R);
   const auto dist = distance_to_mesh(f.mesh, r.points);
   for (size_t i = 0; i < dist.size(); ++i) ASSERT_LT(dist[i], 1e-9) << i;

@@ -15,7 +15,7 @@ void expect_fermat(const Mesh& mesh, double pitch, double min_radius, const char
   const auto bdm = boundary_distance(mesh);
   SpiralOptions o;
   o.pitch_mm = pitch;
-  o.min_radius_mm = min_radius;
+  o.bend_radius_mm = min_radius;
   const FermatResult f = fermat(mesh, bdm.distance, o);
   ASSERT_TRUE(f.made()) << name;
   EXPECT_GE(f.turns, 2) << name;
@@ -66,7 +66,7 @@ TEST(Fermat, STurnRespectsTheMinimumRadius) {
   const auto bdm = boundary_distance(disk);
   SpiralOptions o;
   o.pitch_mm = 10.0;
-  o.min_radius_mm = 12.0;
+  o.bend_radius_mm = 12.0;
   const FermatResult f = fermat(disk, bdm.distance, o);
   EXPECT_EQ(f.turns, 3);
   EXPECT_NEAR(f.s_turn_radius_mm, 17.5, 1.0);

@@ -107,7 +107,7 @@ TEST(Spiral, MinimumRadiusStopsBeforeATighterTurn) {
   const auto bdm = boundary_distance(disk);
   SpiralOptions o;
   o.pitch_mm = 10.0;
-  o.min_radius_mm = 30.0;
+  o.bend_radius_mm = 30.0;
   const auto s = spiral(disk, bdm.distance, o);
   EXPECT_EQ(s.end, SpiralEnd::kMinRadius);
   EXPECT_GE(s.min_turn_radius_mm, 30.0);

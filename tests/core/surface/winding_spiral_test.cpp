@@ -106,7 +106,7 @@ TEST(WindingSpiral, MinimumRadiusDropsTightTurns) {
   const auto u = boundary_distance(disk).distance;
   SpiralOptions o;
   o.pitch_mm = W;
-  o.min_radius_mm = 35.0;
+  o.bend_radius_mm = 35.0;
   const SpiralResult s = winding_spiral(disk, u, o);
   EXPECT_EQ(s.end, SpiralEnd::kMinRadius);
   EXPECT_GE(s.min_turn_radius_mm, 35.0);
