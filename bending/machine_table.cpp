@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/format.h"
 
 namespace spiralcool {
 
@@ -40,7 +41,7 @@ MachineTable machine_table(const LraTable& lra, const MachineOptions& o) {
       row.c = a[i] + o.springback_fixed_deg + o.springback_per_deg * a[i];
       if (!(row.c > 0 && row.c <= 180.0))
         throw InputError("bender: springback makes bend " + std::to_string(i + 1) + " " +
-                         std::to_string(row.c) + "°, outside (0, 180]");
+                         short_number(row.c) + "°, outside (0, 180]");
       row.clr = clr[i];
     }
     t.rows.push_back(row);

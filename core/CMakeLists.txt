@@ -4,6 +4,7 @@
 add_library(spiralcool_core STATIC
   check.h
   errors.h
+  format.h
   geometry.h
   geometry.cpp
   point_tree.h

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/format.h"
 
 namespace spiralcool {
 
@@ -29,8 +30,8 @@ Mesh make_mesh(const std::vector<Vec3>& points, const std::vector<Face>& faces,
       const Vec3& p = points[f[0]];
       throw InputError(what + ": face " + std::to_string(i) + " (vertices " + std::to_string(f[0]) +
                        ", " + std::to_string(f[1]) + ", " + std::to_string(f[2]) + " near " +
-                       std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
-                       std::to_string(p.z()) + ") makes the mesh non-manifold");
+                       short_number(p.x()) + ", " + short_number(p.y()) + ", " +
+                       short_number(p.z()) + ") makes the mesh non-manifold");
     }
   }
   return mesh;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/format.h"
 
 namespace spiralcool {
 
@@ -11,7 +12,7 @@ namespace {
 
 void require_positive(double v, const char* what) {
   if (!(v > 0) || !std::isfinite(v))
-    throw InputError(std::string(what) + ": " + std::to_string(v) + "; must be a positive number");
+    throw InputError(std::string(what) + ": " + short_number(v) + "; must be a positive number");
 }
 
 double l_a(double bore, double depth) {
@@ -59,10 +60,10 @@ DesignRules design_rules(const DesignRuleOptions& o) {
         ": no sourced ejection temperature in the library; give [material] eject_temp");
   if (!(o.plastic.melt_temp > *o.plastic.eject_temp))
     throw InputError("material " + o.plastic.name + ": melt_temp " +
-                     std::to_string(o.plastic.melt_temp) + " °C is not above eject_temp " +
-                     std::to_string(*o.plastic.eject_temp) + " °C");
+                     short_number(o.plastic.melt_temp) + " °C is not above eject_temp " +
+                     short_number(*o.plastic.eject_temp) + " °C");
   if (!(o.depth_reduction >= 0 && o.depth_reduction < 1))
-    throw InputError("depth_reduction: " + std::to_string(o.depth_reduction) +
+    throw InputError("depth_reduction: " + short_number(o.depth_reduction) +
                      "; must lie in [0, 1)");
 
   DesignRules r;
@@ -79,8 +80,8 @@ DesignRules design_rules(const DesignRuleOptions& o) {
     r.depth_from = "derived: (1 - depth_reduction) * sqrt(t K / (rho c))";
   }
   if (!(r.depth_mm > 0.5 * D))
-    throw DesignError("channel depth " + std::to_string(r.depth_mm) +
-                      " mm is not more than half the bore (" + std::to_string(0.5 * D) +
+    throw DesignError("channel depth " + short_number(r.depth_mm) +
+                      " mm is not more than half the bore (" + short_number(0.5 * D) +
                       " mm): the channel would break through the mold surface");
 
   // Eq. 1 grows with W (l_B does): the bound gives l_B ≤ l_A + max_delta_t / factor, and Eq. 2
@@ -93,8 +94,8 @@ DesignRules design_rules(const DesignRuleOptions& o) {
   if (o.pitch_mm) {
     require_positive(*o.pitch_mm, "pitch (mm)");
     if (*o.pitch_mm < D)
-      throw InputError("pitch " + std::to_string(*o.pitch_mm) + " mm is less than the bore (" +
-                       std::to_string(D) + " mm): neighbouring channels would overlap");
+      throw InputError("pitch " + short_number(*o.pitch_mm) + " mm is less than the bore (" +
+                       short_number(D) + " mm): neighbouring channels would overlap");
     r.pitch_mm = *o.pitch_mm;
     r.pitch_from = "given";
   } else {
@@ -106,10 +107,10 @@ DesignRules design_rules(const DesignRuleOptions& o) {
       r.pitch_from = "derived: max_pitch (bores)";
     }
     if (!(r.pitch_mm >= D))
-      throw DesignError("no pitch of at least one bore (" + std::to_string(D) +
+      throw DesignError("no pitch of at least one bore (" + short_number(D) +
                         " mm) keeps the mold-surface temperature difference within " +
-                        std::to_string(o.max_delta_t) +
-                        " °C; largest: " + std::to_string(r.pitch_delta_t_mm) + " mm");
+                        short_number(o.max_delta_t) +
+                        " °C; largest: " + short_number(r.pitch_delta_t_mm) + " mm");
   }
   r.l_a_mm = l_a(D, r.depth_mm);
   r.l_b_mm = l_b(D, r.depth_mm, r.pitch_mm);

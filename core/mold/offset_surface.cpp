@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
 #include "core/mesh/mesh_io.h"
@@ -88,9 +89,9 @@ int collapse_short_edges(Mesh& m, double shortest) {
 
 OffsetResult offset_surface(const Mesh& part, const OffsetOptions& o) {
   if (!(o.distance_mm > 0) || !std::isfinite(o.distance_mm))
-    throw InputError("offset distance: " + std::to_string(o.distance_mm) + " mm; must be > 0");
+    throw InputError("offset distance: " + short_number(o.distance_mm) + " mm; must be > 0");
   if (!(o.voxel_mm > 0) || !(o.voxel_mm <= 0.5 * o.distance_mm))
-    throw InputError("voxel size: " + std::to_string(o.voxel_mm) +
+    throw InputError("voxel size: " + short_number(o.voxel_mm) +
                      " mm; must be > 0 and at most half the offset distance");
   if (part.n_faces() == 0) throw InputError("the part has no faces");
   openvdb::initialize();
@@ -131,7 +132,7 @@ OffsetResult offset_surface(const Mesh& part, const OffsetOptions& o) {
   std::vector<openvdb::Vec4I> out_quads;
   openvdb::tools::volumeToMesh(*grid, out_points, out_triangles, out_quads, o.distance_mm, 0.0);
   if (out_points.empty())
-    throw DesignError("the offset at " + std::to_string(o.distance_mm) + " mm is empty");
+    throw DesignError("the offset at " + short_number(o.distance_mm) + " mm is empty");
 
   std::vector<Vec3> pts;
   pts.reserve(out_points.size());

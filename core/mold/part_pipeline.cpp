@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/mesh/submesh.h"
 #include "core/stage_timer.h"
 #include "core/union_find.h"
@@ -38,8 +39,8 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   const double W = d.rules.pitch_mm, lm = d.rules.depth_mm;
   const double size = bounding_box_diagonal(part);
   if (!(size > W))
-    throw InputError("the part (bounding-box diagonal " + std::to_string(size) +
-                     " mm) is smaller than one channel pitch (" + std::to_string(W) + " mm)");
+    throw InputError("the part (bounding-box diagonal " + short_number(size) +
+                     " mm) is smaller than one channel pitch (" + short_number(W) + " mm)");
   const double draw_len = o.halves.draw.norm();
   if (!(draw_len > 0) || !std::isfinite(draw_len))
     throw InputError("draw_direction: must be a non-zero vector of finite numbers");
@@ -64,8 +65,8 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
     const Vec3 p = z.kind == KeepOut::Kind::kCylinder ? z.at : Vec3(0.5 * (z.lo + z.hi));
     for (int i = 0; i < 3; ++i)
       if (!(p[i] >= d.block[i] && p[i] <= d.block[i + 3]))
-        throw InputError(z.name + " at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
-                         ", " + std::to_string(p.z()) + ") lies outside the mold block");
+        throw InputError(z.name + " at (" + short_number(p.x()) + ", " + short_number(p.y()) +
+                         ", " + short_number(p.z()) + ") lies outside the mold block");
   }
   d.part_area_mm2 = surface_area(part);
   timer.lap("design_rules");

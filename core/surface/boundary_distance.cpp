@@ -71,7 +71,7 @@ class MonotoneQueue {
 BoundaryDistanceResult boundary_distance(const Mesh& mesh, const BoundaryDistanceOptions& options) {
   const int k = options.refine;
   if (k < 0 || k > 64)
-    throw InputError("--refine: " + std::to_string(k) + " virtual nodes per edge; allowed 0 to 64");
+    throw InputError("refine " + std::to_string(k) + " virtual nodes per edge: allowed 0 to 64");
   const int nv = static_cast<int>(mesh.n_vertices());
   const int ne = static_cast<int>(mesh.n_edges());
   const int nh = static_cast<int>(mesh.n_halfedges());

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/format.h"
 
 namespace spiralcool {
 
@@ -213,7 +214,7 @@ SuperlevelPieces superlevel_pieces(const Mesh& mesh, const std::vector<double>& 
 OmegaSimpleResult omega_simple(const Mesh& mesh, const std::vector<double>& field, double omega,
                                const OmegaSimpleOptions& o) {
   if (!(omega > 0) || !std::isfinite(omega))
-    throw InputError("omega_simple: level spacing " + std::to_string(omega) + " mm; must be > 0");
+    throw InputError("omega_simple: level spacing " + short_number(omega) + " mm; must be > 0");
   double max_value = -std::numeric_limits<double>::infinity();
   for (auto f : mesh.faces()) {
     if (o.face_mask && !(*o.face_mask)[f.idx()]) continue;

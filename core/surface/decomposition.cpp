@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
 
@@ -243,7 +244,7 @@ std::vector<int> split_by_seeds(const Mesh& m, const std::vector<double>& bdm, d
 
 DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
   if (!(o.omega_mm > 0) || !std::isfinite(o.omega_mm))
-    throw InputError("decomposition: ω = " + std::to_string(o.omega_mm) + " mm; must be > 0");
+    throw InputError("decomposition: ω = " + short_number(o.omega_mm) + " mm; must be > 0");
   DecompositionResult result;
   result.face_region.assign(mesh.n_faces(), 0);
   std::deque<Pending> work;

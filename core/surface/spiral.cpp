@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/surface/contours.h"
 
 namespace spiralcool {
@@ -374,8 +375,7 @@ size_t first_tighter_than(const std::vector<SurfacePoint>& pts, size_t from, siz
 }
 
 SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const SpiralOptions& o) {
-  if (!(o.pitch_mm > 0))
-    throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
+  if (!(o.pitch_mm > 0)) throw InputError("pitch " + short_number(o.pitch_mm) + " mm: must be > 0");
   if (bdm.size() != mesh.n_vertices())
     throw InputError("spiral: the BDM has " + std::to_string(bdm.size()) + " values for " +
                      std::to_string(mesh.n_vertices()) + " vertices");
@@ -396,7 +396,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
                            .count_at_least(level.value, height);
       if (real > 1)
-        throw DesignError("the contour at boundary distance " + std::to_string(level.value) +
+        throw DesignError("the contour at boundary distance " + short_number(level.value) +
                           " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +
                           " loops; a single spiral needs one loop per level");
       auto longest = std::max_element(
@@ -407,7 +407,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
       level.loops.push_back(std::move(keep));
     }
     if (!level.loops[0].closed)
-      throw DesignError("the contour at boundary distance " + std::to_string(level.value) +
+      throw DesignError("the contour at boundary distance " + short_number(level.value) +
                         " mm reaches the boundary; the boundary-distance field is not a BDM");
     levels.push_back(std::move(level));
   }

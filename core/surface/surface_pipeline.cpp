@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/stage_timer.h"
 #include "core/surface/fermat.h"
 
@@ -63,7 +64,7 @@ ChannelAxis axis_from(const Result& r) {
 
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
-  if (!(W > 0)) throw InputError("--pitch: " + std::to_string(W) + " mm; the pitch must be > 0");
+  if (!(W > 0)) throw InputError("pitch " + short_number(W) + " mm: must be > 0");
   const double margin = o.spiral.margin();
   SurfaceDesign d;
   StageTimer timer(d.timing_ms);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/surface/contours.h"
 
 namespace spiralcool {
@@ -373,8 +374,7 @@ LevelTrace trace_level(const Mesh& mesh, const std::vector<double>& u, const Win
 
 SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, const SpiralOptions& o,
                             const WindingFieldOptions& fo) {
-  if (!(o.pitch_mm > 0))
-    throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
+  if (!(o.pitch_mm > 0)) throw InputError("pitch " + short_number(o.pitch_mm) + " mm: must be > 0");
   const double W = o.pitch_mm;
   WindingFieldOptions field_options = fo;
   if (!field_options.plateau_mm) field_options.plateau_mm = 0.25 * W;
@@ -384,8 +384,7 @@ SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u, cons
 
 SpiralResult winding_spiral(const Mesh& mesh, const std::vector<double>& u,
                             const WindingField& field, const SpiralOptions& o) {
-  if (!(o.pitch_mm > 0))
-    throw InputError("--pitch: " + std::to_string(o.pitch_mm) + " mm; the pitch must be > 0");
+  if (!(o.pitch_mm > 0)) throw InputError("pitch " + short_number(o.pitch_mm) + " mm: must be > 0");
   const double W = o.pitch_mm;
   const double m = o.margin();
 
