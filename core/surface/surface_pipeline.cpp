@@ -1,6 +1,7 @@
 #include "core/surface/surface_pipeline.h"
 
 #include <memory>
+#include <optional>
 
 #include "core/errors.h"
 #include "core/format.h"
@@ -60,12 +61,180 @@ ChannelAxis axis_from(const Result& r) {
   c.drag_failures = r.drag_failures;
   return c;
 }
+
+/// One region's candidate channels, each made bendable — no stretch tighter than the bend radius
+/// — and measured alike: spacing, crossings, turn gap and the region's coverage.
+class RegionCandidates {
+ public:
+  RegionCandidates(const Region& region, const SurfacePipelineOptions& o)
+      : region_(region), o_(o), W_(o.spiral.pitch_mm) {
+    ranking_.radius_mm = o.coverage_radius * W_;
+    ranking_.min_boundary_mm = 0.5 * W_;
+    ranking_.resolution_mm = W_ / kRankingSamplesPerPitch;
+  }
+
+  /// The candidate farthest from failing its worse target (spacing or coverage); a failed drag or
+  /// trace, an axis crossing itself or crowded turns disqualify.
+  double score(const ChannelAxis& a) const {
+    const double margin =
+        std::min(a.spacing_share - o_.spacing_min_share, a.coverage_share - o_.min_coverage);
+    const bool crowded = o_.min_turn_gap_mm > 0 && a.turn_gap_mm < o_.min_turn_gap_mm;
+    const bool disqualified =
+        a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
+    return margin - (disqualified ? kDisqualified : 0.0);
+  }
+
+  /// Every candidate the pattern and linking allow, measured.
+  std::vector<ChannelAxis> lay() {
+    std::vector<ChannelAxis> found;
+    const Mesh& mesh = region_.mesh.mesh;
+    if (o_.pattern == Pattern::kFermat) {
+      auto add = [&](const FermatResult& f, const char* linking) {
+        if (!f.made()) return;
+        ChannelAxis a = axis_from(f);
+        a.turns = f.turns;
+        a.end = SpiralEnd::kFermatCentre;
+        found.push_back(measure(std::move(a), linking));
+      };
+      if (o_.linking != Linking::kWinding)
+        add(fermat(mesh, region_.bdm, o_.spiral), "fermat, drag");
+      if (o_.linking != Linking::kDrag)
+        add(winding_fermat(mesh, region_.bdm, o_.spiral), "fermat, winding");
+      return found;
+    }
+    auto add = [&](const SpiralResult& s, const char* linking) {
+      ChannelAxis a = axis_from(s);
+      a.turns = s.turns();
+      a.end = s.end;
+      found.push_back(measure(std::move(a), linking));
+    };
+    if (o_.linking != Linking::kWinding) {
+      const SpiralResult s = spiral(mesh, region_.bdm, o_.spiral);
+      if (!s.points.empty() && s.turns() > 0) add(s, "drag");
+    }
+    // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
+    // for a channel, whichever linking lays it.
+    const bool room = o_.linking == Linking::kWinding || !found.empty();
+    // The winding field is tried only where §3's spiral misses a target: on round regions it
+    // rarely does better, and its solve costs more than the whole spiral.
+    const bool drag_passes = !found.empty() && score(found[0]) >= 0;
+    if (o_.linking != Linking::kDrag && room && !drag_passes) {
+      // Even climb and lane change share their matrix: one factorisation for both.
+      WindingFieldOptions wo;
+      wo.plateau_mm = kWindingPlateauPitches * W_;
+      std::vector<WindingField> fields =
+          winding_fields(mesh, region_.bdm, wo, {0.0, kLaneChangePitches * W_});
+      wo.fix_boundary = false;
+      fields.push_back(winding_field(mesh, region_.bdm, wo));
+      const char* names[] = {"winding, even climb", "winding, lane change",
+                             "winding, free boundary"};
+      for (size_t k = 0; k < fields.size(); ++k) {
+        const SpiralResult s = winding_spiral(mesh, region_.bdm, fields[k], o_.spiral);
+        if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W_) add(s, names[k]);
+      }
+    }
+    return found;
+  }
+
+ private:
+  ChannelAxis measure(ChannelAxis a, const char* linking) {
+    a.linking = linking;
+    const Mesh& mesh = region_.mesh.mesh;
+    if (o_.spiral.bend_radius_mm > 0) {
+      if (!on_region_) on_region_ = std::make_unique<ClosestPointQuery>(mesh);
+      FairingOptions fo;
+      fo.bend_radius_mm = o_.spiral.bend_radius_mm;
+      FairingResult f = fair_axis(mesh, region_.bdm, *on_region_, a.points, fo);
+      if (f.changed) {
+        a.faired = true;
+        a.points = std::move(f.points);
+        a.bdm = std::move(f.bdm);
+        a.fairing_shift_mm = f.max_shift_mm;
+        a.fairing_shift_at = f.max_shift_at;
+        a.fairing_cut_mm = f.cut_length_mm;
+        a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
+        if (f.cut) a.end = SpiralEnd::kMinRadius;
+        a.length_mm = polyline_length(a.points);
+      }
+    }
+    a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
+    a.turn_gap_mm = min_turn_gap(a.points, kTurnSeparationPitches * W_);
+    const auto spacing = neighbour_spacing(a.points, a.bdm, W_);
+    a.spacing_share = spacing_share_within(a.points, spacing, W_, o_.spacing_tolerance);
+    a.neighbour_share = neighbour_share(a.points, spacing);
+    a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+    a.coverage_share = coverage(mesh, region_.bdm, {a.points}, ranking_).share();
+    return a;
+  }
+
+  const Region& region_;
+  const SurfacePipelineOptions& o_;
+  double W_;
+  CoverageOptions ranking_;
+  std::unique_ptr<ClosestPointQuery> on_region_;  // built once, for the first candidate faired
+};
+
+/// Every region's outcome: the best of its candidates becomes its channel, numbered in region
+/// order; a region without a candidate, or not ω-simple, keeps its whole area uncovered.
+void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptions& o) {
+  d.face_region.assign(mesh.n_faces(), 0);
+  for (const Region& region : d.decomposition.regions) {
+    RegionOutcome out;
+    out.region = region.id;
+    std::vector<ChannelAxis> found;
+    std::optional<RegionCandidates> candidates;
+    if (region.omega_simple) {
+      candidates.emplace(region, o);
+      found = candidates->lay();
+    }
+    if (found.empty()) {
+      out.status = region.omega_simple ? "too small" : "not omega-simple";
+      out.uncovered_area_mm2 = region.area_mm2;
+      d.outcomes.push_back(out);
+      continue;
+    }
+    ChannelAxis c = found[0];
+    for (const auto& a : found)
+      if (candidates->score(a) > candidates->score(c)) c = a;
+    c.id = std::to_string(d.channels.size() + 1);
+    c.region = region.id;
+    out.channel = c.id;
+    out.status = "channel";
+    out.uncovered_area_mm2 = c.area_inside_mm2;
+    for (int f : region.faces) d.face_region[f] = region.id;
+    d.channels.push_back(std::move(c));
+    d.outcomes.push_back(out);
+  }
+}
+
+/// The surface's checks, in a fixed order: regions left not ω-simple, then per channel its turn
+/// spacing, crossings, drag failures and turn gap, then the coverage.
+std::vector<Check> surface_checks(const SurfaceDesign& d, const SurfacePipelineOptions& o) {
+  std::vector<Check> checks;
+  int not_simple = 0;
+  for (const auto& r : d.decomposition.regions) not_simple += !r.omega_simple;
+  checks.push_back(Check::at_most("regions_not_omega_simple", not_simple, 0));
+  for (const auto& c : d.channels) {
+    // Spacing between neighbouring turns needs two turns at least.
+    if (c.turns >= 2)
+      checks.push_back(
+          Check::at_least("turn_spacing", c.spacing_share, o.spacing_min_share).on(c.id));
+    // A crossing shows as a zero distance between segments that share no point.
+    checks.push_back(
+        Check::at_least("self_distance_mm", c.min_self_distance_mm, kCrossingMm).on(c.id));
+    checks.push_back(Check::at_most("drag_failures", c.drag_failures, 0).on(c.id));
+    if (o.min_turn_gap_mm > 0)
+      checks.push_back(Check::at_least("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm).on(c.id));
+  }
+  checks.push_back(Check::at_least("coverage", d.coverage.share(), o.min_coverage));
+  return checks;
+}
+
 }  // namespace
 
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
   if (!(W > 0)) throw InputError("pitch " + short_number(W) + " mm: must be > 0");
-  const double margin = o.spiral.margin();
   SurfaceDesign d;
   StageTimer timer(d.timing_ms);
   d.area_mm2 = surface_area(mesh);
@@ -79,7 +248,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
 
   DecompositionOptions dopt;
   dopt.omega_mm = W;
-  dopt.offset_mm = margin;
+  dopt.offset_mm = o.spiral.margin();
   dopt.refine = o.refine;
   dopt.max_depth = o.max_depth;
   dopt.max_regions = o.max_regions;
@@ -87,130 +256,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   d.decomposition = decompose(mesh, dopt);
   timer.lap("decomposition");
 
-  CoverageOptions region_coverage;
-  region_coverage.radius_mm = o.coverage_radius * W;
-  region_coverage.min_boundary_mm = 0.5 * W;
-  region_coverage.resolution_mm = W / kRankingSamplesPerPitch;
-  d.face_region.assign(mesh.n_faces(), 0);
-  for (const Region& region : d.decomposition.regions) {
-    RegionOutcome out;
-    out.region = region.id;
-    if (!region.omega_simple) {
-      out.status = "not omega-simple";
-      out.uncovered_area_mm2 = region.area_mm2;
-      d.outcomes.push_back(out);
-      continue;
-    }
-    // Every candidate is made bendable first — no stretch tighter than the minimum radius — and
-    // then measured alike: spacing, crossings and its region's coverage.
-    std::unique_ptr<ClosestPointQuery> on_region;
-    auto measure = [&](ChannelAxis a, const char* linking) {
-      a.linking = linking;
-      if (o.spiral.bend_radius_mm > 0) {
-        if (!on_region) on_region = std::make_unique<ClosestPointQuery>(region.mesh.mesh);
-        FairingOptions fo;
-        fo.bend_radius_mm = o.spiral.bend_radius_mm;
-        FairingResult f = fair_axis(region.mesh.mesh, region.bdm, *on_region, a.points, fo);
-        if (f.changed) {
-          a.faired = true;
-          a.points = std::move(f.points);
-          a.bdm = std::move(f.bdm);
-          a.fairing_shift_mm = f.max_shift_mm;
-          a.fairing_shift_at = f.max_shift_at;
-          a.fairing_cut_mm = f.cut_length_mm;
-          a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
-          if (f.cut) a.end = SpiralEnd::kMinRadius;
-          a.length_mm = polyline_length(a.points);
-        }
-      }
-      a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
-      a.turn_gap_mm = min_turn_gap(a.points, kTurnSeparationPitches * W);
-      const auto spacing = neighbour_spacing(a.points, a.bdm, W);
-      a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
-      a.neighbour_share = neighbour_share(a.points, spacing);
-      a.min_self_distance_mm = min_nonadjacent_distance(a.points);
-      a.coverage_share =
-          coverage(region.mesh.mesh, region.bdm, {a.points}, region_coverage).share();
-      return a;
-    };
-    // The candidate farthest from failing its worse target (spacing or coverage) wins; a failed
-    // drag or trace, or an axis crossing itself, disqualifies.
-    auto score = [&](const ChannelAxis& a) {
-      const double margin =
-          std::min(a.spacing_share - o.spacing_min_share, a.coverage_share - o.min_coverage);
-      const bool crowded = o.min_turn_gap_mm > 0 && a.turn_gap_mm < o.min_turn_gap_mm;
-      const bool disqualified =
-          a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
-      return margin - (disqualified ? kDisqualified : 0.0);
-    };
-    std::vector<ChannelAxis> found;
-    if (o.pattern == Pattern::kFermat) {
-      auto add = [&](const FermatResult& f, const char* linking) {
-        if (!f.made()) return;
-        ChannelAxis a = axis_from(f);
-        a.turns = f.turns;
-        a.end = SpiralEnd::kFermatCentre;
-        found.push_back(measure(std::move(a), linking));
-      };
-      if (o.linking != Linking::kWinding)
-        add(fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, drag");
-      if (o.linking != Linking::kDrag)
-        add(winding_fermat(region.mesh.mesh, region.bdm, o.spiral), "fermat, winding");
-    } else {
-      auto add = [&](const SpiralResult& s, const char* linking) {
-        ChannelAxis a = axis_from(s);
-        a.turns = s.turns();
-        a.end = s.end;
-        found.push_back(measure(std::move(a), linking));
-      };
-      if (o.linking != Linking::kWinding) {
-        const SpiralResult s = spiral(region.mesh.mesh, region.bdm, o.spiral);
-        if (!s.points.empty() && s.turns() > 0) add(s, "drag");
-      }
-      // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
-      // for a channel, whichever linking lays it.
-      const bool room = o.linking == Linking::kWinding || !found.empty();
-      // The winding field is tried only where §3's spiral misses a target: on round regions it
-      // rarely does better, and its solve costs more than the whole spiral.
-      const bool drag_passes = !found.empty() && score(found[0]) >= 0;
-      if (o.linking != Linking::kDrag && room && !drag_passes) {
-        // Even climb and lane change share their matrix: one factorisation for both.
-        WindingFieldOptions wo;
-        wo.plateau_mm = kWindingPlateauPitches * W;
-        std::vector<WindingField> fields =
-            winding_fields(region.mesh.mesh, region.bdm, wo, {0.0, kLaneChangePitches * W});
-        wo.fix_boundary = false;
-        fields.push_back(winding_field(region.mesh.mesh, region.bdm, wo));
-        const char* names[] = {"winding, even climb", "winding, lane change",
-                               "winding, free boundary"};
-        for (size_t k = 0; k < fields.size(); ++k) {
-          const SpiralResult s = winding_spiral(region.mesh.mesh, region.bdm, fields[k], o.spiral);
-          if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W) add(s, names[k]);
-        }
-      }
-    }
-    const bool made = !found.empty();
-    ChannelAxis c;
-    if (made) {
-      c = found[0];
-      for (const auto& a : found)
-        if (score(a) > score(c)) c = a;
-    }
-    if (!made) {
-      out.status = "too small";
-      out.uncovered_area_mm2 = region.area_mm2;
-      d.outcomes.push_back(out);
-      continue;
-    }
-    c.id = std::to_string(d.channels.size() + 1);
-    c.region = region.id;
-    out.channel = c.id;
-    out.status = "channel";
-    out.uncovered_area_mm2 = c.area_inside_mm2;
-    for (int f : region.faces) d.face_region[f] = region.id;
-    d.channels.push_back(std::move(c));
-    d.outcomes.push_back(out);
-  }
+  lay_channels(d, mesh, o);
   timer.lap("spiral");
 
   CoverageOptions co;
@@ -220,23 +266,7 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   std::vector<std::vector<Vec3>> axes;
   for (const auto& c : d.channels) axes.push_back(c.points);
   d.coverage = coverage(mesh, d.bdm.distance, axes, co);
-
-  int not_simple = 0;
-  for (const auto& r : d.decomposition.regions) not_simple += !r.omega_simple;
-  d.checks.push_back(Check::at_most("regions_not_omega_simple", not_simple, 0));
-  for (const auto& c : d.channels) {
-    // Spacing between neighbouring turns needs two turns at least.
-    if (c.turns >= 2)
-      d.checks.push_back(
-          Check::at_least("turn_spacing", c.spacing_share, o.spacing_min_share).on(c.id));
-    // A crossing shows as a zero distance between segments that share no point.
-    d.checks.push_back(
-        Check::at_least("self_distance_mm", c.min_self_distance_mm, kCrossingMm).on(c.id));
-    d.checks.push_back(Check::at_most("drag_failures", c.drag_failures, 0).on(c.id));
-    if (o.min_turn_gap_mm > 0)
-      d.checks.push_back(Check::at_least("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm).on(c.id));
-  }
-  d.checks.push_back(Check::at_least("coverage", d.coverage.share(), o.min_coverage));
+  d.checks = surface_checks(d, o);
   timer.lap("checks");
   return d;
 }
