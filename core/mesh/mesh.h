@@ -4,11 +4,16 @@
 /// are Eigen vectors, plus the few queries every stage needs. Conversions live here and nowhere
 /// else.
 
+// GCC 12 reports Eigen's move constructor as maybe-uninitialized where OpenMesh's property arrays
+// push_back a default vector: a false positive inside the libraries' headers, silenced there only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // OpenMesh's vector_traits must be declared before its Eigen adapter specialises them.
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 // clang-format off
 #include <OpenMesh/Core/Geometry/EigenVectorT.hh>
 // clang-format on
+#pragma GCC diagnostic pop
 
 #include <Eigen/Core>
 #include <array>

@@ -347,6 +347,76 @@ TurnParam carried_param(const Loop& outer, double u_out, const TurnParam& param,
   return t;
 }
 
+/// The contour levels C_i = m + i·W that exist, each a single closed loop (extra loops round BDM
+/// ripples dropped). \throw DesignError for a level with real branches or one that is not closed.
+std::vector<ContourLevel> spiral_levels(const Mesh& mesh, const std::vector<double>& bdm,
+                                        const SpiralOptions& o) {
+  const double W = o.pitch_mm;
+  const double m = o.margin();
+  std::vector<ContourLevel> levels;
+  for (int i = 0;; ++i) {
+    ContourLevel level = contour(mesh, bdm, m + i * W, o.face_mask);
+    if (level.loops.empty()) break;
+    if (level.loops.size() > 1) {
+      // Extra loops around islands that rise less than min_island_height above the level are
+      // ripples of the discrete map (see OmegaSimpleOptions): keep the longest loop. Islands that
+      // rise higher are real branches, which only a decomposition can give their own spirals.
+      const double height = o.min_island_height();
+      const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
+                           .count_at_least(level.value, height);
+      if (real > 1)
+        throw DesignError("the contour at boundary distance " + short_number(level.value) +
+                          " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +
+                          " loops; a single spiral needs one loop per level");
+      auto longest = std::max_element(
+          level.loops.begin(), level.loops.end(),
+          [](const ContourLoop& a, const ContourLoop& b) { return a.length() < b.length(); });
+      ContourLoop keep = std::move(*longest);
+      level.loops.clear();
+      level.loops.push_back(std::move(keep));
+    }
+    if (!level.loops[0].closed)
+      throw DesignError("the contour at boundary distance " + short_number(level.value) +
+                        " mm reaches the boundary; the boundary-distance field is not a BDM");
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
+/// Arc length along C_0 of the inlet s0: nearest options.start_near, else the contour point of
+/// largest x (then y, then z); a Fermat spiral's second arm starts half a contour past the first.
+double inlet_position(const ContourLevel& c0, const Loop& loop, const SpiralOptions& o) {
+  double u0 = 0;
+  const auto& pts = c0.loops[0].points;
+  if (o.start_near) {
+    u0 = closest_arc_length(loop, *o.start_near);
+  } else {
+    size_t best = 0;
+    for (size_t i = 1; i < pts.size(); ++i) {
+      const Vec3 &a = pts[i].position, &b = pts[best].position;
+      if (a.x() > b.x() || (a.x() == b.x() && (a.y() > b.y() || (a.y() == b.y() && a.z() > b.z()))))
+        best = i;
+    }
+    u0 = loop.s[best];
+  }
+  if (o.opposite_of && !o.opposite_of->empty())
+    u0 = closest_arc_length(loop, (*o.opposite_of)[0]) + 0.5 * loop.length();
+  return u0;
+}
+
+/// The vertex of highest BDM among the faces allowed (the lowest index among equals).
+int peak_vertex(const Mesh& mesh, const std::vector<double>& bdm,
+                const std::vector<char>* face_mask) {
+  int peak = -1;
+  for (auto f : mesh.faces()) {
+    if (face_mask && !(*face_mask)[f.idx()]) continue;
+    for (auto v : mesh.fv_range(f))
+      if (peak < 0 || bdm[v.idx()] > bdm[peak] || (bdm[v.idx()] == bdm[peak] && v.idx() < peak))
+        peak = v.idx();
+  }
+  return peak;
+}
+
 }  // namespace
 
 std::vector<Vec3> positions(const std::vector<SurfacePoint>& points) {
@@ -383,34 +453,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   const double m = o.margin();
   const double l_avg = average_edge_length(mesh);
 
-  // The contour levels C_i = m + i·W that exist, each a single closed loop.
-  std::vector<ContourLevel> levels;
-  for (int i = 0;; ++i) {
-    ContourLevel level = contour(mesh, bdm, m + i * W, o.face_mask);
-    if (level.loops.empty()) break;
-    if (level.loops.size() > 1) {
-      // Extra loops around islands that rise less than min_island_height above the level are
-      // ripples of the discrete map (see OmegaSimpleOptions): keep the longest loop. Islands that
-      // rise higher are real branches, which only a decomposition can give their own spirals.
-      const double height = o.min_island_height();
-      const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
-                           .count_at_least(level.value, height);
-      if (real > 1)
-        throw DesignError("the contour at boundary distance " + short_number(level.value) +
-                          " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +
-                          " loops; a single spiral needs one loop per level");
-      auto longest = std::max_element(
-          level.loops.begin(), level.loops.end(),
-          [](const ContourLoop& a, const ContourLoop& b) { return a.length() < b.length(); });
-      ContourLoop keep = std::move(*longest);
-      level.loops.clear();
-      level.loops.push_back(std::move(keep));
-    }
-    if (!level.loops[0].closed)
-      throw DesignError("the contour at boundary distance " + short_number(level.value) +
-                        " mm reaches the boundary; the boundary-distance field is not a BDM");
-    levels.push_back(std::move(level));
-  }
+  const std::vector<ContourLevel> levels = spiral_levels(mesh, bdm, o);
 
   SpiralResult r;
   r.min_turn_radius_mm = std::numeric_limits<double>::infinity();
@@ -425,25 +468,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
   for (const auto& level : levels) loops.push_back(make_loop(level.loops[0]));
 
   Surface surface(mesh, bdm, o.face_mask);
-  // s0: the inlet on C_0.
-  double u0 = 0;
-  {
-    const auto& pts = levels[0].loops[0].points;
-    if (o.start_near) {
-      u0 = closest_arc_length(loops[0], *o.start_near);
-    } else {
-      size_t best = 0;
-      for (size_t i = 1; i < pts.size(); ++i) {
-        const Vec3 &a = pts[i].position, &b = pts[best].position;
-        if (a.x() > b.x() ||
-            (a.x() == b.x() && (a.y() > b.y() || (a.y() == b.y() && a.z() > b.z()))))
-          best = i;
-      }
-      u0 = loops[0].s[best];
-    }
-    if (o.opposite_of && !o.opposite_of->empty())
-      u0 = closest_arc_length(loops[0], (*o.opposite_of)[0]) + 0.5 * loops[0].length();
-  }
+  double u0 = inlet_position(levels[0], loops[0], o);  // s0: the inlet on C_0
 
   r.end = SpiralEnd::kInnermostContour;
   TurnParam param = arc_length_param(loops[0]);  // fractions of the current turn's contour
@@ -507,13 +532,7 @@ SpiralResult spiral(const Mesh& mesh, const std::vector<double>& bdm, const Spir
     }
   }
   // The peak of the map: where a last, partial turn heads once the contours run out.
-  int peak = -1;
-  for (auto f : mesh.faces()) {
-    if (o.face_mask && !(*o.face_mask)[f.idx()]) continue;
-    for (auto v : mesh.fv_range(f))
-      if (peak < 0 || bdm[v.idx()] > bdm[peak] || (bdm[v.idx()] == bdm[peak] && v.idx() < peak))
-        peak = v.idx();
-  }
+  const int peak = peak_vertex(mesh, bdm, o.face_mask);
   const double stop = kPeakStopPitches * W;
   const Vec3 peak_point = mesh.point(mesh.vertex_handle(peak));
   const Loop& last = loops.back();
