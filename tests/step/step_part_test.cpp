@@ -40,8 +40,9 @@ TEST(StepPart, BoxIsReadAsAClosedMeshOfItsSize) {
   for (auto f : r.mesh.faces()) {
     const auto c = face_points(r.mesh, f);
     if (std::abs(c[0].z() - 40) < 1e-9 && std::abs(c[1].z() - 40) < 1e-9 &&
-        std::abs(c[2].z() - 40) < 1e-9)
+        std::abs(c[2].z() - 40) < 1e-9) {
       EXPECT_GT(face_normal(r.mesh, f).z(), 0.99);
+    }
   }
 }
 

@@ -55,13 +55,13 @@ TEST(AxisFairing, SquareCornersBecomeFilletsOfTheRadius) {
   const double fillet_cut = R * (std::sqrt(2.0) - 1.0);
   EXPECT_GT(r.max_shift_mm, 0.5 * fillet_cut);
   EXPECT_LT(r.max_shift_mm, 2.0 * fillet_cut);
-  for (const Vec3 corner : {Vec3(250, 50, 0), Vec3(250, 250, 0), Vec3(50, 250, 0)}) {
+  for (const auto& corner : {Vec3(250, 50, 0), Vec3(250, 250, 0), Vec3(50, 250, 0)}) {
     const double d = point_polyline_distance(corner, r.points);
     EXPECT_GT(d, 0.7 * fillet_cut);
     EXPECT_LT(d, 1.6 * fillet_cut);
   }
   // The sides' middles stay where they were laid.
-  for (const Vec3 mid : {Vec3(250, 150, 0), Vec3(150, 250, 0), Vec3(50, 150, 0)})
+  for (const auto& mid : {Vec3(250, 150, 0), Vec3(150, 250, 0), Vec3(50, 150, 0)})
     EXPECT_LT(point_polyline_distance(mid, r.points), 0.05);
 }
 
