@@ -6,9 +6,12 @@ include(GoogleTest)
 add_executable(core_tests
   core/mesh/mesh_test.cpp
   core/mesh/mesh_io_test.cpp
+  core/mold/materials_test.cpp
   core/mold/design_rules_test.cpp
+  core/mold/offset_surface_test.cpp
   core/mold/keep_outs_test.cpp
   core/mold/part_pipeline_test.cpp
+  core/samples/shapes_test.cpp
   core/surface/boundary_distance_test.cpp
   core/surface/contours_test.cpp
   core/surface/decomposition_test.cpp
@@ -16,6 +19,7 @@ add_executable(core_tests
   core/surface/winding_spiral_test.cpp
   core/surface/fermat_test.cpp
   core/surface/axis_fairing_test.cpp
+  core/surface/axis_quality_test.cpp
   core/surface/surface_pipeline_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
@@ -24,6 +28,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(bending_tests
   bending/tube_path_test.cpp
+  bending/machine_table_test.cpp
   bending/arc_fit_test.cpp
   bending/rotary_fit_test.cpp
   bending/legs_test.cpp
