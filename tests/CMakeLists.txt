@@ -8,6 +8,8 @@ add_executable(core_tests
   core/union_find_test.cpp
   core/mesh/mesh_test.cpp
   core/mesh/mesh_io_test.cpp
+  core/mesh/submesh_test.cpp
+  core/mesh/closest_point_test.cpp
   core/mold/materials_test.cpp
   core/mold/design_rules_test.cpp
   core/mold/offset_surface_test.cpp
