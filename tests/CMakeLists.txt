@@ -13,6 +13,7 @@ add_executable(core_tests
   core/mold/materials_test.cpp
   core/mold/design_rules_test.cpp
   core/mold/offset_surface_test.cpp
+  core/mold/mold_halves_test.cpp
   core/mold/keep_outs_test.cpp
   core/mold/part_pipeline_test.cpp
   core/samples/shapes_test.cpp
