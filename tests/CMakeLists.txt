@@ -17,6 +17,7 @@ add_executable(core_tests
   core/mold/keep_outs_test.cpp
   core/mold/part_pipeline_test.cpp
   core/samples/shapes_test.cpp
+  core/samples/parts_test.cpp
   core/surface/boundary_distance_test.cpp
   core/surface/contours_test.cpp
   core/surface/decomposition_test.cpp
