@@ -51,6 +51,15 @@ target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main
 target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(export_tests
+  export/output_dir_test.cpp
+  export/tables_test.cpp
+  export/ply_test.cpp
+)
+target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main)
+target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
+
 # The STEP fixtures are written with OpenCASCADE itself (tests/step/step_fixtures.h).
 set(SPIRALCOOL_TEST_OCCT TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
 
