@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(core_tests
   core/geometry_test.cpp
   core/union_find_test.cpp
+  core/stage_timer_test.cpp
   core/mesh/mesh_test.cpp
   core/mesh/mesh_io_test.cpp
   core/mesh/submesh_test.cpp
