@@ -100,7 +100,9 @@ TEST(Parts, HelmetIsOpenTowardsMinusZ) {
 
 // ---- Phone cover (paper, case study II) ---------------------------------------------------------
 
-TEST(Parts, PhoneCoverIsAClosedShellOfThePapersEnvelope) {
+// One test for the cover: it takes about two seconds to build, and every test runs in a process of
+// its own.
+TEST(Parts, PhoneCoverHasThePapersEnvelopeWallRibsAndBosses) {
   const Mesh& m = cover();
   EXPECT_EQ(boundary_loop_count(m), 0);
   // 219.4 × 69.68 mm across, 45.76 mm along the draw (docs/working-surfaces.md), to the level
@@ -113,9 +115,6 @@ TEST(Parts, PhoneCoverIsAClosedShellOfThePapersEnvelope) {
   EXPECT_NEAR(b.size().y(), 69.68, 0.1);
   EXPECT_NEAR(b.lo.z(), 0.0, 0.1);
   EXPECT_NEAR(b.hi.z(), 45.76, 0.1);
-}
-
-TEST(Parts, PhoneCoverHasItsWallRibsAndBosses) {
   // Outer box minus inner box (2 mm wall, open at z = 0), plus two ribs 2 × 65.68 × 29.5 and four
   // bosses 8 × 8 × 24.5 inside the cavity.
   const double X = 219.4, Y = 69.68, Z = 45.76, w = 2.0;
