@@ -4,11 +4,21 @@ include(GoogleTest)
 # One test program per floor; each test file mirrors the library file it tests
 # (core/surface/spiral.cpp → tests/core/surface/spiral_test.cpp).
 add_executable(core_tests
+  core/geometry_test.cpp
+  core/union_find_test.cpp
+  core/stage_timer_test.cpp
   core/mesh/mesh_test.cpp
   core/mesh/mesh_io_test.cpp
+  core/mesh/submesh_test.cpp
+  core/mesh/closest_point_test.cpp
+  core/mold/materials_test.cpp
   core/mold/design_rules_test.cpp
+  core/mold/offset_surface_test.cpp
+  core/mold/mold_halves_test.cpp
   core/mold/keep_outs_test.cpp
   core/mold/part_pipeline_test.cpp
+  core/samples/shapes_test.cpp
+  core/samples/parts_test.cpp
   core/surface/boundary_distance_test.cpp
   core/surface/contours_test.cpp
   core/surface/decomposition_test.cpp
@@ -16,14 +26,24 @@ add_executable(core_tests
   core/surface/winding_spiral_test.cpp
   core/surface/fermat_test.cpp
   core/surface/axis_fairing_test.cpp
+  core/surface/axis_quality_test.cpp
   core/surface/surface_pipeline_test.cpp
 )
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
+# core/check.h's Check and core/surface/surface_pipeline.h's Check are, on this branch, two
+# different classes of one name (spiralcool::Check): in one program their inline members would
+# collide (ODR). check_test runs in a program of its own until the library has one Check.
+add_executable(check_tests core/check_test.cpp)
+target_link_libraries(check_tests PRIVATE spiralcool_core GTest::gtest_main)
+target_compile_options(check_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(check_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(bending_tests
   bending/tube_path_test.cpp
+  bending/machine_table_test.cpp
   bending/arc_fit_test.cpp
   bending/rotary_fit_test.cpp
   bending/legs_test.cpp
@@ -32,6 +52,15 @@ add_executable(bending_tests
 target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
 target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(export_tests
+  export/output_dir_test.cpp
+  export/tables_test.cpp
+  export/ply_test.cpp
+)
+target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main)
+target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
+gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 
 # The STEP fixtures are written with OpenCASCADE itself (tests/step/step_fixtures.h).
 set(SPIRALCOOL_TEST_OCCT TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
