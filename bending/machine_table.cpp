@@ -10,7 +10,8 @@ namespace spiralcool {
 MachineTable machine_table(const LraTable& lra, const MachineOptions& o) {
   // Bending from the outlet end walks the rows backwards: the straights reverse, and each rotation
   // moves to the straight before its bend but keeps its sign (the triple product is symmetric).
-  const size_t n = lra.rows.empty() ? 0 : lra.rows.size() - 1;  // bends
+  if (lra.rows.empty()) throw InputError("bender: the LRA table has no rows (not even a straight)");
+  const size_t n = lra.rows.size() - 1;  // bends
   std::vector<double> l(n + 1), r(n + 1, 0.0), a(n, 0.0), clr(n, 0.0);
   for (size_t i = 0; i <= n; ++i) l[i] = lra.rows[i].l;
   for (size_t i = 0; i < n; ++i) {

@@ -34,7 +34,8 @@ struct MachineTable {
   double cut_length_mm = 0;      ///< LRA cut length + grip + tail
 };
 
-/// \throw InputError for a springback that would make an angle non-positive or above 180°.
+/// \throw InputError for a table without rows, or a springback that would make an angle
+/// non-positive or above 180°.
 MachineTable machine_table(const LraTable& lra, const MachineOptions& options);
 
 }  // namespace spiralcool

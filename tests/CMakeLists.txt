@@ -5,6 +5,7 @@ include(GoogleTest)
 # (core/surface/spiral.cpp → tests/core/surface/spiral_test.cpp).
 add_executable(core_tests
   core/geometry_test.cpp
+  core/check_test.cpp
   core/union_find_test.cpp
   core/stage_timer_test.cpp
   core/mesh/mesh_test.cpp
@@ -32,14 +33,6 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE spiralcool_core GTest::gtest_main)
 target_compile_options(core_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
-
-# core/check.h's Check and core/surface/surface_pipeline.h's Check are, on this branch, two
-# different classes of one name (spiralcool::Check): in one program their inline members would
-# collide (ODR). check_test runs in a program of its own until the library has one Check.
-add_executable(check_tests core/check_test.cpp)
-target_link_libraries(check_tests PRIVATE spiralcool_core GTest::gtest_main)
-target_compile_options(check_tests PRIVATE ${SPIRALCOOL_WARNINGS})
-gtest_discover_tests(check_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(bending_tests
   bending/tube_path_test.cpp

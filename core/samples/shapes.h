@@ -70,7 +70,7 @@ struct Hole {
 Mesh make_plate_with_holes(double side_mm, const std::vector<Hole>& holes,
                            const ShapeOptions& options = {});
 
-/// The embedded default working surface: a helmet-like dome of 254.6 × 341.6 × 169.7 mm, about the
+/// The embedded default working surface: a helmet-like dome of 255.2 × 342.0 × 169.7 mm, about the
 /// paper's helmet (229.8 × 316.6 × 157.0 mm) grown by its channel depth l_m = 12.7 mm, with edges
 /// of about W/8 = 2.5 mm (≈ 53k triangles, the size of the paper's helmet mesh).
 Mesh make_default_dome();

@@ -189,15 +189,8 @@ TEST(MachineTable, RejectsSpringbackThatMakesAnAngleAbove180) {
   o.springback_fixed_deg = 0.5;  // 180.5°
   EXPECT_THROW(machine_table(lra, o), InputError);
 }
-// BUG (bending/machine_table.cpp): an LRA table without rows crashes machine_table (segmentation
-// fault): it sets n = 0 for an empty table but then reads lra.rows[0] for the last feed. Only
-// lra_from_path's tables reach it in the pipeline, and they always hold a row, but the function is
-// public and documents no precondition. Either answer below is fine; enable once it gives one.
-TEST(MachineTable, DISABLED_AnEmptyTableIsRefusedOrGivesAnEmptyProgram) {
-  try {
-    const MachineTable m = machine_table(LraTable{}, MachineOptions());
-    EXPECT_TRUE(m.rows.empty());
-    EXPECT_EQ(m.cut_length_mm, 0.0);
-  } catch (const InputError&) {
-  }
+
+// A table without rows (not even the last straight) is no tube: refused, never read past its end.
+TEST(MachineTable, AnEmptyTableIsRefused) {
+  EXPECT_THROW(machine_table(LraTable{}, MachineOptions()), InputError);
 }
