@@ -1,6 +1,8 @@
 add_library(spiralcool_cli STATIC
   commands.h
   commands.cpp
+  console.h
+  console.cpp
   job_file.h
   job_file.cpp
 )

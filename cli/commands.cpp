@@ -19,6 +19,7 @@
 #include "bending/channel_tubes.h"
 #include "bending/legs.h"
 #include "bending/tube_design.h"
+#include "cli/console.h"
 #include "cli/job_file.h"
 #include "core/errors.h"
 #include "core/mesh/mesh_io.h"
@@ -26,6 +27,7 @@
 #include "core/samples/parts.h"
 #include "core/samples/shapes.h"
 #include "core/surface/surface_pipeline.h"
+#include "export/bend_report.h"
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
@@ -37,40 +39,6 @@ namespace fs = std::filesystem;
 namespace spiralcool::cli {
 
 namespace {
-
-/// Progress lines go to stderr only when a person is watching.
-class Progress {
- public:
-  explicit Progress(bool quiet) : on_(!quiet && ::isatty(2)) {}
-  void say(const std::string& what) const {
-    if (on_) std::cerr << "spiralcool: " << what << "\n";
-  }
-
- private:
-  bool on_;
-};
-
-/// One stderr line per failed check: what, where, and how it misses its limit.
-void say_failed(const std::string& name, const std::string& where, double value,
-                const std::string& compare, double limit) {
-  std::cerr << "spiralcool: check " << name << where << " failed: " << format_number(value) << " "
-            << (compare == ">=" ? "<" : ">") << " " << format_number(limit) << "\n";
-}
-
-std::string channel_suffix(const std::string& channel) {
-  return channel.empty() ? "" : " (channel " + channel + ")";
-}
-
-/// The tube checks that failed, once per limit (each place is in the report); true when none did.
-bool say_failed_tube_checks(const TubeDesign& t, const std::string& channel) {
-  bool pass = true;
-  for (const auto& c : t.checks)
-    if (!c.pass) {
-      pass = false;
-      if (!c.has_at) say_failed(c.name, channel_suffix(channel), c.value, c.compare, c.limit);
-    }
-  return pass;
-}
 
 /// The embedded working surfaces, by name.
 bool is_embedded_surface(const std::string& name) {
@@ -97,6 +65,21 @@ LoadedSurface load_surface(const std::string& name) {
   return s;
 }
 
+Pattern pattern_of(const std::string& name) {
+  return name == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
+}
+
+Linking linking_of(const std::string& name) {
+  return name == "drag" ? Linking::kDrag : name == "winding" ? Linking::kWinding : Linking::kBest;
+}
+
+/// The tube tables of one channel.
+void write_tube_tables(const StagedDirectory& out, const std::string& id, const TubeDesign& t) {
+  write_file(out.file("tube_" + id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
+  write_file(out.file("tube_" + id + "_lra.csv"), tube_lra_csv(t.fit.lra));
+  write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
+}
+
 }  // namespace
 
 std::string version_text() {
@@ -112,13 +95,11 @@ std::string version_text() {
 }
 
 int run_bdm(const BdmFlags& f, const CommonFlags& common) {
-  Progress progress(common.quiet);
-  progress.say("reading " + f.surface);
+  const Console console(common.quiet);
+  console.progress("reading " + f.surface);
   LoadedSurface s = load_surface(f.surface);
-  if (!common.quiet)
-    for (const auto& w : s.read.repairs.warnings)
-      std::cerr << "warning: " << f.surface << ": " << w << "\n";
-  progress.say("boundary distance, k = " + std::to_string(f.refine));
+  for (const auto& w : s.read.repairs.warnings) console.warning(f.surface + ": " + w);
+  console.progress("boundary distance, k = " + std::to_string(f.refine));
   BoundaryDistanceOptions o;
   o.refine = f.refine;
   const auto bdm = boundary_distance(s.read.mesh, o);
@@ -127,7 +108,7 @@ int run_bdm(const BdmFlags& f, const CommonFlags& common) {
         f.surface +
         ": the surface is closed (no boundary loop); bdm needs an open working surface");
   write_file_atomically(f.out, bdm_csv(s.read.mesh, bdm.distance, s.read.source_vertex), {s.input});
-  progress.say("wrote " + f.out);
+  console.progress("wrote " + f.out);
   return 0;
 }
 
@@ -136,29 +117,25 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
     throw InputError("--pattern " + f.pattern + ": unknown pattern (allowed: spiral, fermat)");
   if (f.linking != "best" && f.linking != "drag" && f.linking != "winding")
     throw InputError("--linking " + f.linking + ": unknown linking (allowed: best, drag, winding)");
-  Progress progress(common.quiet);
+  const Console console(common.quiet);
   // Refuse an --out that would swallow the input before any work is done.
   std::vector<fs::path> inputs;
   std::error_code ec;
   if (fs::exists(f.surface, ec)) inputs.push_back(f.surface);
   StagedDirectory out(f.out, inputs);
 
-  progress.say("reading " + f.surface);
+  console.progress("reading " + f.surface);
   LoadedSurface s = load_surface(f.surface);
-  if (!common.quiet)
-    for (const auto& w : s.read.repairs.warnings)
-      std::cerr << "warning: " << f.surface << ": " << w << "\n";
+  for (const auto& w : s.read.repairs.warnings) console.warning(f.surface + ": " + w);
 
   SurfacePipelineOptions o;
   o.refine = f.refine;
   o.spiral.pitch_mm = f.pitch_mm;
   o.spiral.margin_mm = f.margin_mm;
   o.spiral.min_radius_mm = f.min_radius_mm;
-  o.pattern = f.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
-  o.linking = f.linking == "drag"      ? Linking::kDrag
-              : f.linking == "winding" ? Linking::kWinding
-                                       : Linking::kBest;
-  progress.say("boundary distance, decomposition and spirals");
+  o.pattern = pattern_of(f.pattern);
+  o.linking = linking_of(f.linking);
+  console.progress("boundary distance, decomposition and spirals");
   SurfaceDesign d;
   try {
     d = design_surface(s.read.mesh, o);
@@ -182,22 +159,73 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   write_file(out.file("report.json"),
              surface_report(ri, s.read.mesh, s.read.repairs, d).dump(2) + "\n");
   out.commit();
-  progress.say("wrote " + f.out);
-
-  if (!all_checks_pass(d)) {
-    for (const auto& c : d.checks)
-      if (!c.pass) say_failed(c.name, channel_suffix(c.channel), c.value, c.compare, c.limit);
-    return 1;
-  }
-  return 0;
+  console.progress("wrote " + f.out);
+  for (const auto& c : d.checks) console.failed(c);
+  return all_checks_pass(d) ? 0 : 1;
 }
 
 namespace {
 
-TubeOptions tube_options_of(const Job& job) {
+// `run`, step by step: job → part options → part design → tube options → tubes → outputs.
+
+/// The job as `run` runs it: the job file (or PART's defaults), then PART and --out over it.
+Job run_job(const RunFlags& f) {
+  Job job;
+  if (!f.job.empty()) {
+    std::error_code ec;
+    if (!fs::exists(f.job, ec)) throw InputError(f.job + ": no such job file");
+    job = read_job(f.job);
+  } else {
+    job = part_job(f.part.empty() ? "helmet" : f.part);
+  }
+  if (!f.part.empty()) {
+    job.part_file = f.part;
+    job.part_builtin.clear();
+  }
+  if (!f.out.empty()) job.out_dir = f.out;
+  echo_job(job);
+  return job;
+}
+
+/// The files `run` reads, which its output directory must not hold.
+std::vector<fs::path> run_inputs(const Job& job, const RunFlags& f) {
+  std::vector<fs::path> inputs;
+  std::error_code ec;
+  if (fs::exists(job.part(), ec)) inputs.push_back(job.part());
+  if (!f.job.empty()) inputs.push_back(f.job);
+  return inputs;
+}
+
+/// A part: an embedded one by name, else a closed (or open-shell) mesh or STEP file.
+struct LoadedPart {
+  Mesh mesh;
+  std::string source;
+};
+
+LoadedPart load_part(const Job& job, const Console& console) {
+  LoadedPart p;
+  p.source = job.part();
+  std::error_code ec;
+  if (!fs::exists(p.source, ec) && is_embedded_part(p.source)) {
+    p.mesh = make_embedded_part(p.source);
+    return p;
+  }
+  if (!fs::exists(p.source, ec))
+    throw InputError(p.source + ": no such file, and not an embedded part (helmet, phone-cover)");
+  StepReadOptions so;
+  so.deflection_mm = job.deflection_mm;
+  MeshReadResult r = is_step_path(p.source) ? read_step_part(p.source, so) : read_mesh(p.source);
+  for (const auto& w : r.repairs.warnings) console.warning(p.source + ": " + w);
+  p.mesh = std::move(r.mesh);
+  return p;
+}
+
+/// The tube and the bender of the job.
+TubeOptions tube_options(const Job& job) {
   TubeOptions o;
   o.od_mm = job.tube_od_mm;
   o.wall_mm = job.tube_wall_mm;
+  o.max_angle_deg = job.max_angle_deg;
   o.fit.min_clr_mm = job.min_clr();
   o.fit.min_straight_mm = job.min_straight_mm;
   o.fit.tolerance_mm = job.tolerance_mm;
@@ -218,72 +246,41 @@ TubeOptions tube_options_of(const Job& job) {
   return o;
 }
 
-/// A part: an embedded one by name, else a closed (or open-shell) mesh file.
-struct LoadedPart {
-  Mesh mesh;
-  std::string source;
-  fs::path input;  // empty for an embedded part
-};
-
-LoadedPart load_part(const std::string& name, double deflection_mm) {
-  LoadedPart p;
-  p.source = name;
-  std::error_code ec;
-  const auto names = embedded_part_names();
-  if (!fs::exists(name, ec) && std::find(names.begin(), names.end(), name) != names.end()) {
-    p.mesh = make_embedded_part(name);
-    return p;
-  }
-  if (!fs::exists(name, ec))
-    throw InputError(name + ": no such file, and not an embedded part (helmet, phone-cover)");
-  StepReadOptions so;
-  so.deflection_mm = deflection_mm;
-  MeshReadResult r = is_step_path(name) ? read_step_part(name, so) : read_mesh(name);
-  for (const auto& w : r.repairs.warnings) std::cerr << "warning: " << name << ": " << w << "\n";
-  p.mesh = std::move(r.mesh);
-  p.input = name;
-  return p;
+Vec3 vec(const std::array<double, 3>& a) {
+  return Vec3(a[0], a[1], a[2]);
 }
 
-}  // namespace
-
-int run_run(const RunFlags& f, const CommonFlags& common) {
-  Progress progress(common.quiet);
-  const auto t0 = std::chrono::steady_clock::now();
-  Job job;
-  if (!f.job.empty()) {
-    std::error_code ec;
-    if (!fs::exists(f.job, ec)) throw InputError(f.job + ": no such job file");
-    job = read_job(f.job);
-  } else {
-    const auto names = embedded_part_names();
-    const bool embedded =
-        f.part.empty() || std::find(names.begin(), names.end(), f.part) != names.end();
-    job = embedded_job(embedded && !f.part.empty() ? f.part : "helmet");
-    if (!embedded) {
-      job.part_builtin.clear();
-      job.depth_mm.reset();
-      job.pitch_mm.reset();
-    }
+/// The ejector pins and keep-outs of the job, as the part pipeline cuts them out.
+std::vector<KeepOut> keep_outs(const Job& job) {
+  std::vector<KeepOut> zones;
+  for (size_t i = 0; i < job.ejector_pins.size(); ++i) {
+    const EjectorPin& p = job.ejector_pins[i];
+    KeepOut z;
+    z.name = "ejector pin " + std::to_string(i + 1);
+    z.at = vec(p.at);
+    z.direction = vec(p.direction);
+    z.diameter_mm = p.diameter_mm;
+    z.clearance_mm = p.clearance_mm;
+    zones.push_back(z);
   }
-  if (!f.part.empty()) {
-    job.part_file = f.part;
-    job.part_builtin.clear();
+  for (size_t i = 0; i < job.keep_outs.size(); ++i) {
+    const KeepOutSpec& k = job.keep_outs[i];
+    KeepOut z;
+    z.name = "keep-out " + std::to_string(i + 1);
+    z.kind = k.is_box ? KeepOut::Kind::kBox : KeepOut::Kind::kCylinder;
+    z.lo = Vec3(k.box[0], k.box[1], k.box[2]);
+    z.hi = Vec3(k.box[3], k.box[4], k.box[5]);
+    z.at = vec(k.at);
+    z.direction = vec(k.direction);
+    z.diameter_mm = k.diameter_mm;
+    z.clearance_mm = k.clearance_mm;
+    zones.push_back(z);
   }
-  if (!f.out.empty()) job.out_dir = f.out;
-  echo_job(job);
-  const std::string part_name = !job.part_file.empty() ? job.part_file : job.part_builtin;
+  return zones;
+}
 
-  std::vector<fs::path> inputs;
-  std::error_code ec;
-  if (fs::exists(part_name, ec)) inputs.push_back(part_name);
-  if (!f.job.empty()) inputs.push_back(f.job);
-  StagedDirectory out(job.out_dir, inputs);
-
-  progress.say("reading " + part_name);
-  LoadedPart part = load_part(part_name, job.deflection_mm);
-  const auto t1 = std::chrono::steady_clock::now();
-
+/// The part pipeline's options: design rules, mold halves, surfaces and keep-outs of the job.
+PartPipelineOptions part_options(const Job& job) {
   PartPipelineOptions o;
   o.rules.mold = job.mold;
   o.rules.plastic = job.plastic;
@@ -295,61 +292,115 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   o.rules.max_pitch_bores = job.max_pitch_bores;
   o.rules.depth_mm = job.depth_mm;
   o.rules.pitch_mm = job.pitch_mm;
-  o.halves.draw = Vec3(job.draw[0], job.draw[1], job.draw[2]);
+  o.halves.draw = vec(job.draw);
   o.halves.parting_height_mm = job.parting_height_mm;
   o.halves.parting_clearance_mm = job.parting_clearance_mm ? *job.parting_clearance_mm : -1.0;
   o.halves.block = job.block;
-  o.surface.pattern = job.pattern == "fermat" ? Pattern::kFermat : Pattern::kSpiral;
-  o.surface.linking = job.linking == "drag"      ? Linking::kDrag
-                      : job.linking == "winding" ? Linking::kWinding
-                                                 : Linking::kBest;
+  o.surface.pattern = pattern_of(job.pattern);
+  o.surface.linking = linking_of(job.linking);
   o.surface.spiral.margin_mm = job.margin_mm ? *job.margin_mm : -1.0;
-  // No turn tighter than the bender's smallest radius: the freeform minimum, or the smallest die.
-  const std::vector<double> dies = job.dies();
-  const double bend_radius = job.bender_process == "rotary-draw"
-                                 ? *std::min_element(dies.begin(), dies.end())
-                                 : job.min_clr();
-  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, bend_radius);
+  // No turn tighter than the bender can bend.
+  o.surface.spiral.min_radius_mm = std::max(job.min_radius_mm, bend_radius_mm(tube_options(job)));
   o.surface.min_turn_gap_mm = job.tube_od_mm + job.min_tube_gap_mm;
   o.block_margin_mm = job.block_margin_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
-  auto vec = [](const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); };
-  for (size_t i = 0; i < job.ejector_pins.size(); ++i) {
-    const auto& p = job.ejector_pins[i];
-    KeepOut z;
-    z.name = "ejector pin " + std::to_string(i + 1);
-    z.at = vec(p.at);
-    z.direction = vec(p.direction);
-    z.diameter_mm = p.diameter_mm;
-    z.clearance_mm = p.clearance_mm;
-    o.keep_outs.push_back(z);
-  }
-  for (size_t i = 0; i < job.keep_outs.size(); ++i) {
-    const auto& k = job.keep_outs[i];
-    KeepOut z;
-    z.name = "keep-out " + std::to_string(i + 1);
-    z.kind = k.is_box ? KeepOut::Kind::kBox : KeepOut::Kind::kCylinder;
-    z.lo = Vec3(k.box[0], k.box[1], k.box[2]);
-    z.hi = Vec3(k.box[3], k.box[4], k.box[5]);
-    z.at = vec(k.at);
-    z.direction = vec(k.direction);
-    z.diameter_mm = k.diameter_mm;
-    z.clearance_mm = k.clearance_mm;
-    o.keep_outs.push_back(z);
-  }
+  o.keep_outs = keep_outs(job);
+  return o;
+}
 
-  progress.say("design rules, offset, mold halves, spirals");
+/// Design rules, offset, mold halves and every working surface's channels.
+PartDesign part_design(const LoadedPart& part, const PartPipelineOptions& o,
+                       const Console& console) {
   PartDesign d;
   try {
     d = design_part(part.mesh, o);
   } catch (const InputError& e) {
-    throw InputError(part_name + ": " + e.what());
+    throw InputError(part.source + ": " + e.what());
   }
-  if (!d.part_closed && !common.quiet)
-    std::cerr << "warning: " << part_name
-              << ": the part is open (not a solid); it is offset as a shell, on both sides\n";
-  const auto t2 = std::chrono::steady_clock::now();
+  if (!d.part_closed)
+    console.warning(part.source +
+                    ": the part is open (not a solid); it is offset as a shell, on both sides");
+  return d;
+}
 
+/// The bending stage's options: legs out of the block at the bender's radius, and the clearances.
+ChannelTubesOptions channel_tubes_options(const Job& job, const PartDesign& d,
+                                          const PartPipelineOptions& part_options,
+                                          const Mesh& part) {
+  ChannelTubesOptions o;
+  o.tube = tube_options(job);
+  o.legs.block = d.block;
+  // Legs are exact arcs, not fitted: at the bender's own radius.
+  o.legs.radius_mm = bend_radius_mm(o.tube);
+  // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
+  // free-form one a short straight.
+  o.via_mm = o.tube.process == BendProcess::kRotaryDraw ? job.clamp() : 0.25 * o.legs.radius_mm;
+  o.draw = part_options.halves.draw.normalized();
+  o.part = &part;
+  o.zones = part_options.keep_outs;
+  o.clearance.tube_od_mm = job.tube_od_mm;
+  o.clearance.min_tube_gap_mm = job.min_tube_gap_mm;
+  o.clearance.min_steel_mm = job.min_steel_mm;
+  return o;
+}
+
+struct Tubes {
+  std::vector<TubeDesign> designs;  ///< per channel, legs included
+  std::vector<ChannelRoute> routes;
+};
+
+/// Every channel's tube, legs and tables. A channel whose end had to be shortened for its leg
+/// follows the tube: its axis is the one the tube was bent along.
+Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, Pattern pattern) {
+  std::vector<ChannelTubeInput> in;
+  for (size_t i = 0; i < d.channels.size(); ++i)
+    in.push_back({d.channels[i].id, d.channels[i].points,
+                  d.channel_surface[i].rfind("cavity", 0) == 0 ? o.draw : Vec3(-o.draw),
+                  pattern == Pattern::kFermat});
+  std::vector<ChannelTube> bent;
+  try {
+    bent = design_channel_tubes(in, o);
+  } catch (const InputError& e) {
+    throw DesignError(e.what());
+  }
+  Tubes t;
+  for (size_t i = 0; i < bent.size(); ++i) {
+    ChannelAxis& c = d.channels[i];
+    if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
+      c.points = bent[i].axis;
+      c.length_mm = bent[i].tube.fit.axis_length_mm;
+    }
+    t.designs.push_back(bent[i].tube);
+    t.routes.push_back(bent[i].route);
+    t.routes.back().trimmed_inlet_mm = bent[i].trimmed_inlet_mm;
+    t.routes.back().trimmed_outlet_mm = bent[i].trimmed_outlet_mm;
+  }
+  return t;
+}
+
+/// Wall time per stage of a command, for report.json's timing_ms.
+class Stopwatch {
+ public:
+  /// Records the time since the last lap (or start) as `stage`.
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    ms_[stage] = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+  /// Starts the next lap now (the time before is measured elsewhere).
+  void skip() { last_ = std::chrono::steady_clock::now(); }
+  const std::map<std::string, double>& ms() const { return ms_; }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::map<std::string, double> ms_;
+};
+
+/// Everything `run` writes: tube tables, working surfaces, axes, regions and the report.
+void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart& part,
+                   const PartDesign& d, const Tubes& tubes, Stopwatch& clock) {
+  for (size_t i = 0; i < tubes.designs.size(); ++i)
+    write_tube_tables(out, d.channels[i].id, tubes.designs[i]);
   std::vector<PlySurface> ply;
   std::string regions = "surface,face,region\n";
   for (const auto& s : d.surfaces) {
@@ -357,79 +408,55 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     const std::string rows = regions_csv(s.name, s.design.face_region);
     regions += rows.substr(rows.find('\n') + 1);
   }
-  // The bending stage: every channel's legs out of the block, its tube and its tables.
-  const TubeOptions tube_options = tube_options_of(job);
-  const Vec3 draw = o.halves.draw.normalized();
-  std::vector<ChannelTubeInput> to_bend;
-  for (size_t i = 0; i < d.channels.size(); ++i)
-    to_bend.push_back({d.channels[i].id, d.channels[i].points,
-                       d.channel_surface[i].rfind("cavity", 0) == 0 ? draw : Vec3(-draw),
-                       o.surface.pattern == Pattern::kFermat});
-  ChannelTubesOptions bo;
-  bo.tube = tube_options;
-  bo.legs.block = d.block;
-  // Legs are exact arcs, not fitted: the bender's own radius (the smallest die on rotary-draw).
-  bo.legs.radius_mm = bend_radius;
-  // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
-  // free-form one a short straight.
-  bo.via_mm = job.bender_process == "rotary-draw" ? job.clamp() : 0.25 * bend_radius;
-  bo.draw = draw;
-  bo.part = &part.mesh;
-  bo.zones = o.keep_outs;
-  bo.clearance.tube_od_mm = job.tube_od_mm;
-  bo.clearance.min_tube_gap_mm = job.min_tube_gap_mm;
-  bo.clearance.min_steel_mm = job.min_steel_mm;
-  std::vector<ChannelTube> bent;
-  try {
-    bent = design_channel_tubes(to_bend, bo);
-  } catch (const InputError& e) {
-    throw DesignError(e.what());
-  }
-  std::vector<TubeDesign> tubes;
-  std::vector<ChannelRoute> routes;
-  for (size_t i = 0; i < bent.size(); ++i) {
-    // The axis as the tube follows it (an end shortened where its leg could not keep clear).
-    ChannelAxis& c = d.channels[i];
-    if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
-      c.points = bent[i].axis;
-      c.length_mm = bent[i].tube.fit.axis_length_mm;
-    }
-    const TubeDesign& t = bent[i].tube;
-    write_file(out.file("tube_" + c.id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
-    write_file(out.file("tube_" + c.id + "_lra.csv"), tube_lra_csv(t.fit.lra));
-    write_file(out.file("tube_" + c.id + "_machine.csv"), tube_machine_csv(t.machine));
-    tubes.push_back(t);
-    routes.push_back(bent[i].route);
-    routes.back().trimmed_inlet_mm = bent[i].trimmed_inlet_mm;
-    routes.back().trimmed_outlet_mm = bent[i].trimmed_outlet_mm;
-  }
-  const auto t_tubes = std::chrono::steady_clock::now();
   write_file(out.file("working_surfaces.ply"), working_surfaces_ply(ply));
   write_file(out.file("axes.csv"), axes_csv(d.channels));
   write_file(out.file("regions.csv"), regions);
-  const auto t3 = std::chrono::steady_clock::now();
-  auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  const std::map<std::string, double> extra = {
-      {"read_part", ms(t0, t1)}, {"tubes", ms(t2, t_tubes)}, {"write", ms(t_tubes, t3)}};
-  write_file(
-      out.file("report.json"),
-      part_report(job.echo, part.source, part.mesh, d, tubes, tube_options, routes, extra).dump(2) +
-          "\n");
-  out.commit();
-  progress.say("wrote " + job.out_dir);
+  clock.lap("write");
+  write_file(out.file("report.json"),
+             part_report(job.echo, part.source, part.mesh, d, tubes.designs, tube_options(job),
+                         tubes.routes, clock.ms())
+                     .dump(2) +
+                 "\n");
+}
 
-  bool tubes_pass = true;
-  for (size_t i = 0; i < tubes.size(); ++i)
-    tubes_pass = say_failed_tube_checks(tubes[i], d.channels[i].id) && tubes_pass;
-  if (!all_checks_pass(d) || !tubes_pass) {
-    for (const auto& s : d.surfaces)
-      for (const auto& c : s.design.checks)
-        if (!c.pass)
-          say_failed(c.name, " on " + s.name + channel_suffix(c.channel), c.value, c.compare,
-                     c.limit);
-    return 1;
+/// Names every failed check on stderr; 1 when one failed, else 0.
+int failed_checks(const Console& console, const PartDesign& d, const Tubes& tubes) {
+  bool pass = true;
+  for (size_t i = 0; i < tubes.designs.size(); ++i) {
+    console.failed(tubes.designs[i], d.channels[i].id);
+    pass = pass && tubes.designs[i].pass();
   }
-  return 0;
+  for (const auto& s : d.surfaces)
+    for (const auto& c : s.design.checks) console.failed(c, s.name);
+  return pass && all_checks_pass(d) ? 0 : 1;
+}
+
+}  // namespace
+
+int run_run(const RunFlags& f, const CommonFlags& common) {
+  const Console console(common.quiet);
+  Stopwatch clock;
+  const Job job = run_job(f);
+  StagedDirectory out(job.out_dir, run_inputs(job, f));
+
+  console.progress("reading " + job.part());
+  const LoadedPart part = load_part(job, console);
+  clock.lap("read_part");
+
+  const PartPipelineOptions options = part_options(job);
+  console.progress("design rules, offset, mold halves, spirals");
+  PartDesign design = part_design(part, options, console);
+  clock.skip();  // the part pipeline times its own stages
+
+  console.progress("legs, tubes and bending tables");
+  const Tubes tubes = channel_tubes(design, channel_tubes_options(job, design, options, part.mesh),
+                                    options.surface.pattern);
+  clock.lap("tubes");
+
+  write_outputs(out, job, part, design, tubes, clock);
+  out.commit();
+  console.progress("wrote " + job.out_dir);
+  return failed_checks(console, design, tubes);
 }
 
 namespace {
@@ -471,12 +498,10 @@ std::vector<std::pair<std::string, std::vector<Vec3>>> read_axes_csv(const std::
   return axes;
 }
 
-}  // namespace
-
-int run_bend(const BendFlags& f, const CommonFlags& common) {
-  Progress progress(common.quiet);
-  Job job = embedded_job("helmet");
-  if (!f.job.empty()) job = read_job(f.job);
+/// The job as `bend` runs it: the job file's [tube] and [bender] (or the defaults), then the
+/// flags over them.
+Job bend_job(const BendFlags& f) {
+  Job job = f.job.empty() ? embedded_job("helmet") : read_job(f.job);
   if (f.od_mm > 0) job.tube_od_mm = f.od_mm;
   if (f.wall_mm > 0) job.tube_wall_mm = f.wall_mm;
   if (f.min_clr_mm > 0) job.min_clr_mm = f.min_clr_mm;
@@ -488,38 +513,37 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
   if (!(2 * job.tube_wall_mm < job.tube_od_mm))
     throw InputError("--wall: must be less than half the --od");
   echo_job(job);
+  return job;
+}
+
+}  // namespace
+
+int run_bend(const BendFlags& f, const CommonFlags& common) {
+  const Console console(common.quiet);
+  const Job job = bend_job(f);
   std::vector<fs::path> inputs = {f.axes};
   if (!f.job.empty()) inputs.push_back(f.job);
   StagedDirectory out(f.out, inputs);
   const auto axes = read_axes_csv(f.axes);
-  const TubeOptions o = tube_options_of(job);
-  nlohmann::json channels = nlohmann::json::array(), checks = nlohmann::json::array();
-  bool pass = true;
+  const TubeOptions o = tube_options(job);
+  std::vector<BentChannel> bent;
   for (const auto& [id, points] : axes) {
-    progress.say("bending " + id);
-    TubeDesign t;
+    console.progress("bending " + id);
     try {
-      t = design_tube(points, o);
+      bent.push_back({id, design_tube(points, o)});
     } catch (const InputError& e) {
       throw InputError(f.axes + ": channel " + id + ": " + e.what());
     }
-    write_file(out.file("tube_" + id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
-    write_file(out.file("tube_" + id + "_lra.csv"), tube_lra_csv(t.fit.lra));
-    write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
-    channels.push_back(
-        {{"id", id}, {"axis_length_mm", t.fit.axis_length_mm}, {"tube", tube_block(t, o)}});
-    append_tube_checks(checks, t, id);
-    pass = say_failed_tube_checks(t, id) && pass;
+    write_tube_tables(out, id, bent.back().tube);
   }
-  nlohmann::json report = {
-      {"version", SPIRALCOOL_VERSION},
-      {"command", "bend"},
-      {"inputs", {{"axes", f.axes}, {"tube", job.echo["tube"]}, {"bender", job.echo["bender"]}}},
-      {"channels", channels},
-      {"checks", checks}};
-  write_file(out.file("report.json"), report.dump(2) + "\n");
+  write_file(out.file("report.json"), bend_report(f.axes, job.echo, bent, o).dump(2) + "\n");
   out.commit();
-  progress.say("wrote " + f.out);
+  console.progress("wrote " + f.out);
+  bool pass = true;
+  for (const BentChannel& c : bent) {
+    console.failed(c.tube, c.id);
+    pass = pass && c.tube.pass();
+  }
   return pass ? 0 : 1;
 }
 

@@ -8,6 +8,8 @@ add_library(spiralcool_export STATIC
   tables.cpp
   report.h
   report.cpp
+  bend_report.h
+  bend_report.cpp
   ply.h
   ply.cpp
 )

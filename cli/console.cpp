@@ -1,0 +1,46 @@
+#include "cli/console.h"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include "export/tables.h"
+
+namespace spiralcool::cli {
+
+Console::Console(bool quiet) : quiet_(quiet), progress_(!quiet && ::isatty(2)) {}
+
+void Console::progress(const std::string& what) const {
+  if (progress_) std::cerr << "spiralcool: " << what << "\n";
+}
+
+void Console::warning(const std::string& what) const {
+  if (!quiet_) std::cerr << "warning: " << what << "\n";
+}
+
+void Console::failed(const Check& c, const std::string& surface) const {
+  if (c.pass) return;
+  const bool at_least = c.compare == ">=";
+  std::cerr << "spiralcool: check " << c.name << (surface.empty() ? "" : " on " + surface)
+            << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
+            << " failed: " << format_number(c.value) << (at_least ? " < " : " > ")
+            << format_number(c.limit) << "\n";
+}
+
+void Console::failed(const TubeDesign& tube, const std::string& channel) const {
+  // Until TubeDesign's checks are spiralcool::Check (core/check.h) too: the same line from a
+  // TubeCheck.
+  for (const TubeCheck& t : tube.checks) {
+    if (t.has_at) continue;
+    Check c;
+    c.name = t.name;
+    c.value = t.value;
+    c.limit = t.limit;
+    c.compare = t.compare;
+    c.pass = t.pass;
+    c.channel = channel;
+    failed(c);
+  }
+}
+
+}  // namespace spiralcool::cli

@@ -1,0 +1,30 @@
+#pragma once
+/// \file console.h
+/// What spiralcool says on stderr besides its one `error:` line: progress (only when a person is
+/// watching), warnings, and one line per failed check. `--quiet` silences all of it.
+
+#include <string>
+
+#include "bending/tube_design.h"
+#include "core/surface/surface_pipeline.h"
+
+namespace spiralcool::cli {
+
+class Console {
+ public:
+  explicit Console(bool quiet);
+  /// "spiralcool: what", when stderr is a terminal and not quiet.
+  void progress(const std::string& what) const;
+  /// "warning: what", unless quiet.
+  void warning(const std::string& what) const;
+  /// "spiralcool: check NAME [on SURFACE] [(channel C)] failed: VALUE < LIMIT", unless quiet or
+  /// the check passed. `surface` is empty for a bare surface or a tube.
+  void failed(const Check& check, const std::string& surface = "") const;
+  /// The tube's failed checks, once per limit: a check at one place is in the report only.
+  void failed(const TubeDesign& tube, const std::string& channel) const;
+
+ private:
+  bool quiet_, progress_;
+};
+
+}  // namespace spiralcool::cli
