@@ -96,6 +96,8 @@ std::string version_text() {
 
 int run_bdm(const BdmFlags& f, const CommonFlags& common) {
   const Console console(common.quiet);
+  std::error_code ec;
+  check_output_file(f.out, {fs::exists(f.surface, ec) ? fs::path(f.surface) : fs::path()});
   console.progress("reading " + f.surface);
   LoadedSurface s = load_surface(f.surface);
   for (const auto& w : s.read.repairs.warnings) console.warning(f.surface + ": " + w);

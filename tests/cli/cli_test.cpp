@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -132,10 +133,13 @@ TEST(Cli, SpiralWritesAxesRegionsAndReport) {
   EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
   for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   EXPECT_TRUE(report["timing_ms"].contains("boundary_distance"));
-  // Nothing but the three files, and no staging folder left beside them.
-  int files = 0;
-  for (auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
-  EXPECT_EQ(files, 3);
+  // Nothing but the three files and the manifest listing them, and no staging folder beside.
+  std::set<std::string> files;
+  for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "axes.csv", "regions.csv",
+                                          "report.json"}));
+  const std::string manifest = slurp(out / ".spiralcool-manifest");
+  EXPECT_NE(manifest.find("\naxes.csv\nregions.csv\nreport.json\n"), std::string::npos) << manifest;
   for (auto& e : fs::directory_iterator(scratch()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
@@ -358,13 +362,78 @@ TEST(Cli, NeverReplacesTheDirectoryHoldingTheInput) {
   EXPECT_EQ(slurp(dir / "disk.obj"), slurp(disk_obj()));
 }
 
-TEST(Cli, ReplacesAnOlderResultWhole) {
+namespace {
+// No staging folder (.NAME.partial-*) or set-aside folder (.NAME.old-*) left beside `out`.
+void expect_no_leftovers(const fs::path& out) {
+  for (auto& e : fs::directory_iterator(out.parent_path())) {
+    const std::string name = e.path().filename().string();
+    EXPECT_NE(name.rfind("." + out.filename().string() + ".", 0), 0u) << e.path();
+  }
+}
+}  // namespace
+
+// The data-loss report: `run phone-cover --out proj` deleted the CAD file and the notes folder
+// that proj held. A non-empty directory SpiralCool did not write is refused before any work.
+TEST(Cli, RefusesADirectoryItDidNotWrite) {
+  const fs::path proj = scratch() / "proj";
+  fs::create_directories(proj / "notes");
+  std::ofstream(proj / "cover.step") << "ISO-10303-21;\n";
+  std::ofstream(proj / "notes" / "todo.txt") << "ask about the gate\n";
+  const std::string surface = disk_obj().string(), axes = (scratch() / "refuse_axes.csv").string();
+  std::ofstream(axes) << "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n";
+  for (const std::string& cmd :
+       {std::string("run phone-cover"), "spiral " + surface + " --pitch 10", "bend " + axes}) {
+    const Outcome r = run(cmd + " --out " + proj.string());
+    expect_one_error_line(r, proj.string());
+    EXPECT_NE(r.err.find("did not write it"), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_EQ(slurp(proj / "cover.step"), "ISO-10303-21;\n") << cmd;
+    EXPECT_EQ(slurp(proj / "notes" / "todo.txt"), "ask about the gate\n") << cmd;
+    expect_no_leftovers(proj);
+  }
+}
+
+// In an earlier output SpiralCool replaces its own files — all of them, those this run does not
+// write too — and keeps whatever else the user put there.
+TEST(Cli, ReplacesOnlyItsOwnFilesInAnEarlierOutput) {
   const fs::path out = scratch() / "replace";
-  fs::create_directories(out);
-  std::ofstream(out / "stale.txt") << "old";
   ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + out.string()).status, 0);
-  EXPECT_FALSE(fs::exists(out / "stale.txt"));
-  EXPECT_TRUE(fs::exists(out / "report.json"));
+  fs::create_directories(out / "notes");
+  std::ofstream(out / "notes" / "todo.txt") << "mine";
+  std::ofstream(out / "mine.txt") << "mine too";
+  // bend writes other files than spiral: spiral's axes.csv and regions.csv go, being its own.
+  std::string csv = "channel,point,x,y,z\n";
+  for (int k = 0; k <= 40; ++k)
+    csv += "1," + std::to_string(k) + "," + std::to_string(60 * std::cos(0.05 * k)) + "," +
+           std::to_string(60 * std::sin(0.05 * k)) + ",0\n";
+  const fs::path axes = scratch() / "replace_axes.csv";
+  std::ofstream(axes) << csv;
+  const Outcome r = run("bend " + axes.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_EQ(slurp(out / "mine.txt"), "mine too");
+  EXPECT_EQ(slurp(out / "notes" / "todo.txt"), "mine");
+  EXPECT_FALSE(fs::exists(out / "axes.csv"));
+  EXPECT_FALSE(fs::exists(out / "regions.csv"));
+  EXPECT_TRUE(fs::exists(out / "tube_1_lra.csv"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["command"], "bend");
+  const std::string manifest = slurp(out / ".spiralcool-manifest");
+  EXPECT_EQ(manifest.find("mine.txt"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\ntube_1_lra.csv\n"), std::string::npos) << manifest;
+  expect_no_leftovers(out);
+  // A file of the name it would write that the manifest does not list is the user's: refused.
+  const fs::path marked = scratch() / "marked";
+  fs::create_directories(marked);
+  std::ofstream(marked / ".spiralcool-manifest") << "# Written by spiralcool\naxes.csv\n";
+  std::ofstream(marked / "report.json") << "{\"mine\": true}";
+  const Outcome m = run("spiral " + disk_obj().string() + " --pitch 10 --out " + marked.string());
+  expect_one_error_line(m, (marked / "report.json").string());
+  EXPECT_EQ(slurp(marked / "report.json"), "{\"mine\": true}");
+  EXPECT_FALSE(fs::exists(marked / "axes.csv"));
+  expect_no_leftovers(marked);
+  // A manifest that lists a path outside its directory is not SpiralCool's.
+  std::ofstream(marked / ".spiralcool-manifest") << "../disk.obj\n";
+  expect_one_error_line(
+      run("spiral " + disk_obj().string() + " --pitch 10 --out " + marked.string()), "../disk.obj");
+  EXPECT_TRUE(fs::exists(disk_obj()));
 }
 
 TEST(Cli, LinkingIsChosenAndReported) {
