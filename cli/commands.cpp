@@ -170,19 +170,23 @@ namespace {
 
 // `run`, step by step: job → part options → part design → tube options → tubes → outputs.
 
-/// The job as `run` runs it: the job file (or PART's defaults), then PART and --out over it.
-Job run_job(const RunFlags& f) {
+/// Refuses a path that is missing or a directory, naming it as `what`.
+void require_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such " + what);
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a " + what);
+}
+
+/// The job as `run` runs it: the job file over its part's defaults — or over PART's, when the
+/// command line names one (it wins over the job's [part]) — or PART's job alone; --out over it.
+Job run_job(const RunFlags& f, const Console& console) {
   Job job;
   if (!f.job.empty()) {
-    std::error_code ec;
-    if (!fs::exists(f.job, ec)) throw InputError(f.job + ": no such job file");
-    job = read_job(f.job);
+    require_file(f.job, "job file");
+    job = read_job(f.job, f.part);
+    for (const auto& w : job.warnings) console.warning(w);
   } else {
     job = part_job(f.part.empty() ? "helmet" : f.part);
-  }
-  if (!f.part.empty()) {
-    job.part_file = f.part;
-    job.part_builtin.clear();
   }
   if (!f.out.empty()) job.out_dir = f.out;
   echo_job(job);
@@ -192,8 +196,7 @@ Job run_job(const RunFlags& f) {
 /// The files `run` reads, which its output directory must not hold.
 std::vector<fs::path> run_inputs(const Job& job, const RunFlags& f) {
   std::vector<fs::path> inputs;
-  std::error_code ec;
-  if (fs::exists(job.part(), ec)) inputs.push_back(job.part());
+  if (!job.part_file.empty()) inputs.push_back(job.part_file);
   if (!f.job.empty()) inputs.push_back(f.job);
   return inputs;
 }
@@ -201,22 +204,36 @@ std::vector<fs::path> run_inputs(const Job& job, const RunFlags& f) {
 /// A part: an embedded one by name, else a closed (or open-shell) mesh or STEP file.
 struct LoadedPart {
   Mesh mesh;
-  std::string source;
+  std::string source;  ///< the file or the embedded part's name
+  std::string from;    ///< "JOB: " when the job file names the part or sets what the part meets
 };
 
-LoadedPart load_part(const Job& job, const Console& console) {
+LoadedPart load_part(const Job& job, const RunFlags& f, const Console& console) {
   LoadedPart p;
   p.source = job.part();
-  std::error_code ec;
-  if (!fs::exists(p.source, ec) && is_embedded_part(p.source)) {
-    p.mesh = make_embedded_part(p.source);
+  p.from = f.job.empty() ? "" : f.job + ": ";
+  if (!job.part_builtin.empty()) {
+    p.mesh = make_embedded_part(job.part_builtin);
     return p;
   }
+  // An error about a file the job names names the job and its key too.
+  const auto given = job.given.find("part.file");
+  const std::string key = given == job.given.end() ? "" : given->second + ": ";
+  std::error_code ec;
   if (!fs::exists(p.source, ec))
-    throw InputError(p.source + ": no such file, and not an embedded part (helmet, phone-cover)");
+    throw InputError(key + p.source +
+                     (key.empty() ? ": no such file, and not an embedded part (helmet, phone-cover)"
+                                  : ": no such file"));
+  if (fs::is_directory(p.source, ec))
+    throw InputError(key + p.source + ": is a directory, not a part file");
   StepReadOptions so;
   so.deflection_mm = job.deflection_mm;
-  MeshReadResult r = is_step_path(p.source) ? read_step_part(p.source, so) : read_mesh(p.source);
+  MeshReadResult r;
+  try {
+    r = is_step_path(p.source) ? read_step_part(p.source, so) : read_mesh(p.source);
+  } catch (const InputError& e) {
+    throw InputError(key + e.what());
+  }
   for (const auto& w : r.repairs.warnings) console.warning(p.source + ": " + w);
   p.mesh = std::move(r.mesh);
   return p;
@@ -317,7 +334,7 @@ PartDesign part_design(const LoadedPart& part, const PartPipelineOptions& o,
   try {
     d = design_part(part.mesh, o);
   } catch (const InputError& e) {
-    throw InputError(part.source + ": " + e.what());
+    throw InputError(part.from + part.source + ": " + e.what());
   }
   if (!d.part_closed)
     console.warning(part.source +
@@ -438,11 +455,11 @@ int failed_checks(const Console& console, const PartDesign& d, const Tubes& tube
 int run_run(const RunFlags& f, const CommonFlags& common) {
   const Console console(common.quiet);
   Stopwatch clock;
-  const Job job = run_job(f);
+  const Job job = run_job(f, console);
   StagedDirectory out(job.out_dir, run_inputs(job, f));
 
   console.progress("reading " + job.part());
-  const LoadedPart part = load_part(job, console);
+  const LoadedPart part = load_part(job, f, console);
   clock.lap("read_part");
 
   const PartPipelineOptions options = part_options(job);

@@ -615,6 +615,60 @@ TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
   EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
 }
 
+// docs/job-file.md: a job without [part] runs helmet. (It said "error: : no such file".) The pin
+// outside helmet's block stops the run early, naming the part it was checked against.
+TEST(Cli, AJobWithoutPartRunsHelmet) {
+  const fs::path job = scratch() / "no_part.toml";
+  write_text(job, "[[ejector_pin]]\nat = [0, 0, 900]\n");
+  const fs::path out = scratch() / "no_part_out";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+  expect_one_error_line(r, job.string() + ": helmet: ejector pin 1 at");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A relative [part] file is found beside the job file, wherever the command runs; an error about
+// it names the job file and the key.
+TEST(Cli, TheJobsPartFileIsTakenFromTheJobsFolder) {
+  const fs::path dir = scratch() / "job_folder";
+  fs::create_directories(dir);
+  write_text(dir / "tiny.obj",
+             "v 0 0 0\nv 5 0 0\nv 0 5 0\nv 0 0 5\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  write_text(dir / "job.toml", "[part]\nfile = \"tiny.obj\"\n");
+  write_text(dir / "missing.toml", "[part]\nfile = \"nothere.stl\"\n");
+  const fs::path out = scratch() / "job_folder_out";
+  // From another working directory: the part is read (and found too small for one pitch).
+  Outcome r =
+      run("run --job " + (dir / "job.toml").string() + " --out " + out.string(), "cd / && ");
+  expect_one_error_line(r, (dir / "tiny.obj").string() + ": the part");
+  EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
+  r = run("run --job " + (dir / "missing.toml").string() + " --out " + out.string(), "cd / && ");
+  expect_one_error_line(r, (dir / "missing.toml").string() + ": [part] file: " +
+                               (dir / "nothere.stl").string() + ": no such file");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The command line's PART wins over the job's [part]; PART's own defaults stay (phone cover: PP,
+// 2.0 mm — it became ABS and 2.5 mm), the job's other keys apply over them, and a warning says
+// what was overridden.
+TEST(Cli, ThePartOnTheCommandLineWinsOverTheJobsPart) {
+  const fs::path job = scratch() / "names_helmet.toml";
+  write_text(job, "[part]\nbuiltin = \"helmet\"\n[process]\ncoolant_temp = 30\n");
+  const fs::path out = scratch() / "cover_over_helmet";
+  const Outcome r = run("run phone-cover --job " + job.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("warning: " + job.string() +
+                       ": [part] builtin = \"helmet\" is overridden by phone-cover"),
+            std::string::npos)
+      << r.err;
+  const auto inputs = nlohmann::json::parse(slurp(out / "report.json"))["inputs"];
+  EXPECT_EQ(inputs["part"]["builtin"], "phone-cover");
+  EXPECT_EQ(inputs["part"]["file"], "");
+  EXPECT_EQ(inputs["part"]["thickness"], 2.0);
+  EXPECT_EQ(inputs["material"]["plastic"]["name"], "PP");
+  EXPECT_EQ(inputs["channel"]["bore"], 8.0);
+  EXPECT_EQ(inputs["process"]["coolant_temp"], 30.0);
+}
+
 TEST(Cli, RunReadsAStepPart) {
   // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
   // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
