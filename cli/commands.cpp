@@ -521,16 +521,21 @@ std::vector<std::pair<std::string, std::vector<Vec3>>> read_axes_csv(const std::
 /// flags over them.
 Job bend_job(const BendFlags& f) {
   Job job = f.job.empty() ? embedded_job("helmet") : read_job(f.job);
-  if (f.od_mm > 0) job.tube_od_mm = f.od_mm;
-  if (f.wall_mm > 0) job.tube_wall_mm = f.wall_mm;
-  if (f.min_clr_mm > 0) job.min_clr_mm = f.min_clr_mm;
-  if (f.tolerance_mm > 0) job.tolerance_mm = f.tolerance_mm;
-  if (f.min_straight_mm >= 0) job.min_straight_mm = f.min_straight_mm;
-  if (!f.process.empty()) job.bender_process = f.process;
-  if (!f.dies.empty()) job.dies_mm = f.dies;
-  if (f.clamp_mm >= 0) job.clamp_mm = f.clamp_mm;
-  if (!(2 * job.tube_wall_mm < job.tube_od_mm))
-    throw InputError("--wall: must be less than half the --od");
+  // A flag over the job's key: set, and named by the flag in messages.
+  auto flag = [&job](const char* key, const char* name, auto& field, const auto& value) {
+    field = value;
+    job.given[key] = name;
+  };
+  if (f.od_mm > 0) flag("tube.od", "--od", job.tube_od_mm, f.od_mm);
+  if (f.wall_mm > 0) flag("tube.wall", "--wall", job.tube_wall_mm, f.wall_mm);
+  if (f.min_clr_mm > 0) flag("bender.min_clr", "--min-clr", job.min_clr_mm, f.min_clr_mm);
+  if (f.tolerance_mm > 0) flag("bender.tolerance", "--tolerance", job.tolerance_mm, f.tolerance_mm);
+  if (f.min_straight_mm >= 0)
+    flag("bender.min_straight", "--min-straight", job.min_straight_mm, f.min_straight_mm);
+  if (!f.process.empty()) flag("bender.process", "--process", job.bender_process, f.process);
+  if (!f.dies.empty()) flag("bender.dies", "--die", job.dies_mm, f.dies);
+  if (f.clamp_mm >= 0) flag("bender.clamp", "--clamp", job.clamp_mm, f.clamp_mm);
+  check_job(job);
   echo_job(job);
   return job;
 }

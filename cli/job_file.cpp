@@ -242,9 +242,11 @@ const std::vector<Key<Job>>& job_keys() {
       number<Job>("tube", "od", &Job::tube_od_mm, 12, kPositive, "outer diameter, mm"),
       number<Job>("tube", "wall", &Job::tube_wall_mm, 1, kPositive,
                   "wall, mm; less than half the od"),
-      word<Job>("tube", "material", &Job::tube_material, "Cu-DHP R220", {},
-                "copper tube (EN 12735 / EN 1057 tempers): R220 annealed, R250 half-hard, "
-                "R290 hard"),
+      // The copper tube tempers of EN 12735-1 / EN 1057 (Cu-DHP, CW024A). Only the report uses the
+      // name so far; springback and elongation come from [bender].
+      word<Job>("tube", "material", &Job::tube_material, "Cu-DHP R220",
+                {"Cu-DHP R220", "Cu-DHP R250", "Cu-DHP R290"},
+                "copper tube: R220 annealed, R250 half-hard, R290 hard"),
       // [bender]
       word<Job>("bender", "process", &Job::bender_process, "freeform", {"freeform", "rotary-draw"},
                 "free-form bending, or rotary-draw on dies"),
@@ -265,7 +267,7 @@ const std::vector<Key<Job>>& job_keys() {
                   "straight held after the last bend, mm"),
       number<Job>("bender", "tolerance", &Job::tolerance_mm, 0.5, kPositive,
                   "centre line within this of the axis, mm"),
-      number<Job>("bender", "max_angle", &Job::max_angle_deg, 180, kPositive,
+      number<Job>("bender", "max_angle", &Job::max_angle_deg, 180, kBendAngle,
                   "largest single bend, degrees; larger ones are split"),
       number<Job>("bender", "springback_fixed", &Job::springback_fixed_deg, 0, kAny,
                   "springback added to every bend, degrees"),
@@ -837,6 +839,22 @@ void check_job(const Job& j) {
     fail(either("tube.wall", "tube.od"), "the wall (" + mm(j.tube_wall_mm) +
                                              ") must be less than half the od (" +
                                              mm(j.tube_od_mm) + ")");
+  // Settings the process would ignore are refused rather than dropped.
+  if (j.bender_process != "rotary-draw") {
+    for (const char* k : {"bender.dies", "bender.clamp"})
+      if (j.given.count(k))
+        fail(j.where(k), "only for the rotary-draw process, and the bender is " + j.bender_process +
+                             " (" + j.where("bender.process") + ")");
+  } else if (j.min_clr_mm && !j.dies_mm.empty()) {
+    const double largest = *std::max_element(j.dies_mm.begin(), j.dies_mm.end());
+    if (*j.min_clr_mm > largest) {
+      std::vector<std::string> dies;
+      for (double d : j.dies_mm) dies.push_back(format_number(d));
+      fail(j.where("bender.min_clr"),
+           mm(*j.min_clr_mm) + " is larger than every die (" + join(dies) +
+               " mm): a rotary-draw bender bends on its dies; drop min_clr or add a die");
+    }
+  }
 }
 
 void echo_job(Job& j) {

@@ -669,6 +669,50 @@ TEST(Cli, ThePartOnTheCommandLineWinsOverTheJobsPart) {
   EXPECT_EQ(inputs["process"]["coolant_temp"], 30.0);
 }
 
+// Settings that were accepted and then ignored are refused with one line naming the key: a bend
+// beyond the contract's 180°, dies and clamp on a free-form bender, a rotary-draw min_clr no die
+// can bend, and a tube material outside the table.
+TEST(Cli, SettingsTheBenderWouldIgnoreAreRefused) {
+  struct Case {
+    const char* name;
+    std::string job;
+    std::string expect;
+  };
+  const Case cases[] = {
+      {"max_angle", "[bender]\nmax_angle = 270\n", "[bender] max_angle: 270; must lie in (0, 180]"},
+      {"max_angle_0", "[bender]\nmax_angle = 0\n", "[bender] max_angle: 0; must lie in (0, 180]"},
+      {"freeform_dies", "[bender]\ndies = [36, 40]\n",
+       "[bender] dies: only for the rotary-draw process, and the bender is freeform"},
+      {"freeform_clamp", "[bender]\nprocess = \"freeform\"\nclamp = 20\n",
+       "[bender] clamp: only for the rotary-draw process"},
+      {"clr_above_dies", "[bender]\nprocess = \"rotary-draw\"\nmin_clr = 50\ndies = [36, 40]\n",
+       "[bender] min_clr: 50 mm is larger than every die (36, 40 mm)"},
+      {"brass", "[tube]\nmaterial = \"brass\"\n",
+       "[tube] material: \"brass\" (allowed: Cu-DHP R220, Cu-DHP R250, Cu-DHP R290)"},
+  };
+  for (const Case& c : cases) {
+    const fs::path job = scratch() / (std::string(c.name) + ".toml");
+    write_text(job, c.job);
+    const fs::path out = scratch() / (std::string(c.name) + "_out");
+    SCOPED_TRACE(c.name);
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": " + c.expect);
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+  const fs::path axes = scratch() / "ignored_axes.csv";
+  write_text(axes, "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n");
+  const fs::path out = scratch() / "ignored_bend";
+  const std::string bend = "bend " + axes.string() + " --out " + out.string();
+  expect_one_error_line(run(bend + " --die 40"), "--die: only for the rotary-draw process");
+  expect_one_error_line(run(bend + " --clamp 10"), "--clamp: only for the rotary-draw process");
+  expect_one_error_line(run(bend + " --process rotary-draw --die 36 --min-clr 50"),
+                        "--min-clr: 50 mm is larger than every die (36 mm)");
+  EXPECT_FALSE(fs::exists(out));
+  // The same flags with the process they belong to are taken.
+  EXPECT_LE(run(bend + " --process rotary-draw --die 40 --clamp 10").status, 1);
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+}
+
 TEST(Cli, RunReadsAStepPart) {
   // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
   // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
