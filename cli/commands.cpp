@@ -58,6 +58,7 @@ LoadedSurface load_surface(const std::string& name) {
     s.read.format = "embedded";
     return s;
   }
+  if (fs::is_directory(name, ec)) throw InputError(name + ": is a directory, not a mesh file");
   MeshReadOptions o;
   o.require_open_surface = true;
   s.read = read_mesh(name, o);
@@ -71,6 +72,20 @@ Pattern pattern_of(const std::string& name) {
 
 Linking linking_of(const std::string& name) {
   return name == "drag" ? Linking::kDrag : name == "winding" ? Linking::kWinding : Linking::kBest;
+}
+
+/// An error of the bending stage, led by what to change: the springback keys (or flags) when the
+/// springback turned a bend out of (0, 180], else `from` (the job file, if any); then `context`
+/// (the part or the axes file and channel).
+InputError bending_error(const InputError& e, const Job& job, const std::string& from,
+                         const std::string& context) {
+  const std::string what = e.what();
+  if (what.find("springback") == std::string::npos) return InputError(from + context + what);
+  std::string keys;
+  for (const char* k : {"bender.springback_fixed", "bender.springback_per_deg"})
+    if (job.given.count(k)) keys += (keys.empty() ? "" : ", ") + job.where(k);
+  if (keys.empty()) keys = "[bender] springback_fixed, springback_per_deg";
+  return InputError(keys + ": " + context + what);
 }
 
 /// The tube tables of one channel.
@@ -370,17 +385,18 @@ struct Tubes {
 
 /// Every channel's tube, legs and tables. A channel whose end had to be shortened for its leg
 /// follows the tube: its axis is the one the tube was bent along.
-Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, Pattern pattern) {
+Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, const Job& job,
+                    const LoadedPart& part) {
   std::vector<ChannelTubeInput> in;
   for (size_t i = 0; i < d.channels.size(); ++i)
     in.push_back({d.channels[i].id, d.channels[i].points,
                   d.channel_surface[i].rfind("cavity", 0) == 0 ? o.draw : Vec3(-o.draw),
-                  pattern == Pattern::kFermat});
+                  pattern_of(job.pattern) == Pattern::kFermat});
   std::vector<ChannelTube> bent;
   try {
     bent = design_channel_tubes(in, o);
   } catch (const InputError& e) {
-    throw DesignError(e.what());
+    throw bending_error(e, job, part.from, part.source + ": ");
   }
   Tubes t;
   for (size_t i = 0; i < bent.size(); ++i) {
@@ -468,8 +484,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.skip();  // the part pipeline times its own stages
 
   console.progress("legs, tubes and bending tables");
-  const Tubes tubes = channel_tubes(design, channel_tubes_options(job, design, options, part.mesh),
-                                    options.surface.pattern);
+  const Tubes tubes =
+      channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
   clock.lap("tubes");
 
   write_outputs(out, job, part, design, tubes, clock);
@@ -556,7 +572,7 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     try {
       bent.push_back({id, design_tube(points, o)});
     } catch (const InputError& e) {
-      throw InputError(f.axes + ": channel " + id + ": " + e.what());
+      throw bending_error(e, job, "", f.axes + ": channel " + id + ": ");
     }
     write_tube_tables(out, id, bent.back().tube);
   }

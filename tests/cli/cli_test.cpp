@@ -713,6 +713,40 @@ TEST(Cli, SettingsTheBenderWouldIgnoreAreRefused) {
   EXPECT_TRUE(fs::exists(out / "report.json"));
 }
 
+// User mistakes that ended as "internal failure" (exit 3), or with exit 1 and nothing written: an
+// --out that names a file, a bdm --out that names a directory, a directory as SURFACE, and a
+// springback that turns a bend negative. Each is exit 2 with one line.
+TEST(Cli, UserMistakesAreExit2) {
+  const fs::path file = scratch() / "a_file";
+  write_text(file, "not a directory");
+  const fs::path axes = scratch() / "mistake_axes.csv";
+  write_text(axes, "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n");
+  for (const std::string& cmd :
+       {std::string("run helmet"), std::string("spiral dome --pitch 20"), "bend " + axes.string()})
+    expect_one_error_line(run(cmd + " --out " + file.string()),
+                          file.string() + ": exists and is not a directory");
+  EXPECT_EQ(slurp(file), "not a directory");
+  const fs::path dir = scratch() / "a_directory";
+  fs::create_directories(dir);
+  expect_one_error_line(run("bdm dome --out " + dir.string()), dir.string() + ": is a directory");
+  const Outcome r = run("spiral " + dir.string() + " --pitch 10 --out " + (dir / "o").string());
+  expect_one_error_line(r, dir.string() + ": is a directory");
+  EXPECT_EQ(r.err.find("extension"), std::string::npos) << r.err;
+  // The springback is found only when the tubes are bent, after the staging folder exists.
+  const fs::path step = scratch() / "springback_box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path job = scratch() / "springback.toml";
+  write_text(job, "[bender]\nspringback_fixed = -200\n");
+  const fs::path out = scratch() / "springback_out";
+  // (--quiet: the STEP box's merged vertices are a warning.)
+  const Outcome s =
+      run("run -q " + step.string() + " --job " + job.string() + " --out " + out.string());
+  expect_one_error_line(s, job.string() + ": [bender] springback_fixed: ");
+  EXPECT_NE(s.err.find("springback makes bend"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(out));
+  expect_no_leftovers(out);
+}
+
 TEST(Cli, RunReadsAStepPart) {
   // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
   // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
