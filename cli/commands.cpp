@@ -158,6 +158,8 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
     d = design_surface(s.read.mesh, o);
   } catch (const InputError& e) {
     throw InputError(f.surface + ": " + e.what());
+  } catch (const DesignError& e) {
+    throw DesignError(f.surface + ": " + e.what());
   }
 
   SurfaceReportInputs ri;
@@ -350,6 +352,8 @@ PartDesign part_design(const LoadedPart& part, const PartPipelineOptions& o,
     d = design_part(part.mesh, o);
   } catch (const InputError& e) {
     throw InputError(part.from + part.source + ": " + e.what());
+  } catch (const DesignError& e) {
+    throw DesignError(part.from + part.source + ": " + e.what());
   }
   if (!d.part_closed)
     console.warning(part.source +

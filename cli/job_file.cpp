@@ -855,6 +855,15 @@ void check_job(const Job& j) {
                " mm): a rotary-draw bender bends on its dies; drop min_clr or add a die");
     }
   }
+  // The design rules' own limits on a depth or pitch as given, said in the job's words (the rules
+  // check them again, and derived values, with their own message).
+  if (j.depth_mm && !(*j.depth_mm > 0.5 * j.bore_mm))
+    fail(j.where("channel.depth"), mm(*j.depth_mm) + " is not more than half the bore (" +
+                                       mm(0.5 * j.bore_mm) +
+                                       "): the channel would break through the mold surface");
+  if (j.pitch_mm && *j.pitch_mm < j.bore_mm)
+    fail(j.where("channel.pitch"), mm(*j.pitch_mm) + " is less than the bore (" + mm(j.bore_mm) +
+                                       "): neighbouring channels would overlap");
 }
 
 void echo_job(Job& j) {

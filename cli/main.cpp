@@ -140,8 +140,11 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const DesignError& e) {
+    // A design that cannot be made is found before anything is written (a command moves its files
+    // into place only at the end), so it is the input's fault: exit 2. Exit 1 means only "written,
+    // and a check failed", which a command returns itself.
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    return 2;
   } catch (const ExportError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 3;

@@ -747,6 +747,40 @@ TEST(Cli, UserMistakesAreExit2) {
   expect_no_leftovers(out);
 }
 
+// Exit 1 only ever comes with a complete output: a design that cannot be made, found before
+// anything is written, is exit 2 with one line (a depth at or below half the bore was exit 1 with
+// nothing written). Numbers in the line are written short ("4 mm", not "4.000000 mm").
+TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
+  struct Case {
+    const char* name;
+    std::string job;
+    std::string expect;
+  };
+  const Case cases[] = {
+      {"depth_4", "[channel]\ndepth = 4\n",
+       "[channel] depth: 4 mm is not more than half the bore (5 mm)"},
+      {"pitch_5", "[channel]\npitch = 5\n", "[channel] pitch: 5 mm is less than the bore (10 mm)"},
+      // Derived by the rules: 0.1 of the diffusion depth, below half the bore.
+      {"depth_derived", "[channel]\ndepth = \"auto\"\ndepth_reduction = 0.9\n",
+       "helmet: channel depth"},
+      {"short_numbers", "[channel]\nbore = -8\n", "[channel] bore: -8; must be a positive number"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path job = scratch() / (std::string(c.name) + ".toml");
+    write_text(job, c.job);
+    const fs::path out = scratch() / (std::string(c.name) + "_out");
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": " + c.expect);
+    // (The rules' own message for a derived depth still prints std::to_string's "%f": core/.)
+    if (std::string(c.name) != "depth_derived") {
+      EXPECT_EQ(r.err.find(".000000"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+    expect_no_leftovers(out);
+  }
+}
+
 TEST(Cli, RunReadsAStepPart) {
   // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
   // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
