@@ -5,11 +5,16 @@ add_library(spiralcool_cli STATIC
   console.cpp
   job_file.h
   job_file.cpp
+  version.cpp
 )
 target_include_directories(spiralcool_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_cli PUBLIC spiralcool_export spiralcool_step CLI11::CLI11 tomlplusplus::tomlplusplus)
 target_compile_definitions(spiralcool_cli PRIVATE SPIRALCOOL_VERSION="${PROJECT_VERSION}")
 target_compile_options(spiralcool_cli PRIVATE ${SPIRALCOOL_WARNINGS})
+# --version reads OpenVDB's and TBB's version headers (headers only: nothing of theirs is linked
+# here beyond what core already links).
+target_include_directories(spiralcool_cli SYSTEM PRIVATE ${OpenVDB_INCLUDE_DIR}
+  $<TARGET_PROPERTY:TBB::tbb,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_executable(spiralcool main.cpp)
 target_link_libraries(spiralcool PRIVATE spiralcool_cli)

@@ -1,11 +1,5 @@
 #include "cli/commands.h"
 
-#include <OpenMesh/Core/System/config.h>
-#include <unistd.h>
-#include <CLI/Version.hpp>
-#include <Eigen/Core>
-
-#include <toml++/toml.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -97,17 +91,6 @@ void write_tube_tables(const StagedDirectory& out, const std::string& id, const 
 
 }  // namespace
 
-std::string version_text() {
-  return std::string("spiralcool ") + SPIRALCOOL_VERSION + "\n" + "  OpenMesh " +
-         std::to_string(OM_GET_VER) + "." + std::to_string(OM_GET_MAJ) + "\n" + "  Eigen " +
-         std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-         std::to_string(EIGEN_MINOR_VERSION) + "\n" + "  CLI11 " + CLI11_VERSION + "\n" +
-         "  nlohmann-json " + std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-         std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
-         std::to_string(NLOHMANN_JSON_VERSION_PATCH) + "\n" + "  toml++ " +
-         std::to_string(TOML_LIB_MAJOR) + "." + std::to_string(TOML_LIB_MINOR) + "." +
-         std::to_string(TOML_LIB_PATCH) + "\n";
-}
 
 int run_bdm(const BdmFlags& f, const CommonFlags& common) {
   const Console console(common.quiet);

@@ -19,7 +19,7 @@ void Console::warning(const std::string& what) const {
 }
 
 void Console::failed(const Check& c, const std::string& surface) const {
-  if (c.pass) return;
+  if (quiet_ || c.pass) return;
   const bool at_least = c.compare == ">=";
   std::cerr << "spiralcool: check " << c.name << (surface.empty() ? "" : " on " + surface)
             << (c.channel.empty() ? "" : " (channel " + c.channel + ")")

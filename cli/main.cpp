@@ -1,4 +1,5 @@
-/// spiralcool: spiral conformal cooling channels, from working surface to axis (and, later, tube).
+/// spiralcool: spiral conformal cooling channels, from a part (or a working surface) to the copper
+/// tubes that make them: design rules, working surfaces, channel axes, legs, bend tables.
 /// main() parses, runs, and maps every outcome to the contract's exit status in one place.
 
 #include <CLI/CLI.hpp>
@@ -82,10 +83,13 @@ int main(int argc, char** argv) {
 
   cli::RunFlags run;
   auto* run_cmd = app.add_subcommand(
-      "run", "the pipeline from a part: design rules, working surfaces, regions, channel axes");
+      "run",
+      "the pipeline from a part: design rules, working surfaces, channel axes, tubes and their "
+      "bending tables");
   run_cmd->add_option("part", run.part,
-                      "mesh file (OBJ, STL, PLY, OFF) or embedded part (helmet, phone-cover); "
-                      "default: the job's part, else helmet");
+                      "STEP file (.step, .stp), mesh file (OBJ, STL, PLY, OFF) or embedded part "
+                      "(helmet, phone-cover); default: the job's [part], else helmet. Given "
+                      "with --job, it wins over the job's [part]");
   run_cmd->add_option("--job", run.job, "job file (TOML, docs/job-file.md)");
   run_cmd->add_option("--out", run.out, "output directory (default: the job's [output] dir, out)");
   run_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");

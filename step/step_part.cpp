@@ -3,9 +3,13 @@
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_SequenceOfPrinters.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
+#include <Standard_Version.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
@@ -20,6 +24,31 @@
 
 namespace spiralcool {
 
+namespace {
+
+/// OpenCASCADE's default messenger prints what its STEP reader finds wrong ("**** ERR StepFile :
+/// …", in colour, on stdout) before SpiralCool says it in its own one line. While it lives, the
+/// messenger has no printers; the one before is restored after.
+class MutedMessenger {
+ public:
+  MutedMessenger() : messenger_(Message::DefaultMessenger()), printers_(messenger_->Printers()) {
+    messenger_->ChangePrinters().Clear();
+  }
+  ~MutedMessenger() { messenger_->ChangePrinters() = printers_; }
+  MutedMessenger(const MutedMessenger&) = delete;
+  MutedMessenger& operator=(const MutedMessenger&) = delete;
+
+ private:
+  Handle(Message_Messenger) messenger_;
+  Message_SequenceOfPrinters printers_;
+};
+
+}  // namespace
+
+std::string step_library_version() {
+  return "OpenCASCADE " OCC_VERSION_COMPLETE;
+}
+
 bool is_step_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -31,6 +60,7 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
     throw InputError(path + ": deflection " + std::to_string(o.deflection_mm) + " mm; must be > 0");
   std::vector<Vec3> points;
   std::vector<std::vector<int>> faces;
+  const MutedMessenger muted;
   try {
     STEPControl_Reader reader;
     if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)

@@ -14,6 +14,10 @@ struct StepReadOptions {
   double angle_deg = 20.0;     ///< BRepMesh angular deflection
 };
 
+/// "OpenCASCADE 7.6.3": the version the STEP reader was built with, for `spiralcool --version`
+/// (which thus needs no OpenCASCADE header of its own).
+std::string step_library_version();
+
 /// True for a path ending in .step or .stp (any case).
 bool is_step_path(const std::string& path);
 

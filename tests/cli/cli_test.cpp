@@ -68,6 +68,10 @@ Outcome run(const std::string& args, const std::string& prefix = "") {
   return r;
 }
 
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
 void write_obj(const Mesh& m, const fs::path& path) {
   std::ofstream out(path);
   out.precision(17);
@@ -109,7 +113,53 @@ TEST(Cli, VersionNamesTheLibraries) {
   const Outcome r = run("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("spiralcool 0."), std::string::npos);
-  EXPECT_NE(r.out.find("OpenMesh 9"), std::string::npos);
+  for (const char* library : {"OpenMesh 9", "Eigen 3.", "OpenVDB ", "TBB ", "OpenCASCADE 7.",
+                              "CLI11 ", "nlohmann-json 3.", "toml++ 3."})
+    EXPECT_NE(r.out.find(library), std::string::npos) << library << " in\n" << r.out;
+}
+
+TEST(Cli, RunHelpSaysPartMayBeAStepFile) {
+  const Outcome r = run("run --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("STEP file (.step, .stp)"), std::string::npos) << r.out;
+}
+
+// --quiet silences everything but the error line: warnings (repairs, an open part) and the
+// failed-check lines too; and a broken STEP file gets our one line, not OpenCASCADE's own.
+TEST(Cli, QuietPrintsNothingButErrors) {
+  const fs::path quads = scratch() / "quiet_quads.obj";
+  std::ofstream(quads) << "v 0 0 0\nv 10 0 0\nv 20 0 0\nv 0 10 0\nv 10 10 0\nv 20 10 0\n"
+                          "f 1 2 5 4\nf 2 3 6 5\n";
+  Outcome r = run("bdm -q " + quads.string() + " --out " + (scratch() / "quiet.csv").string());
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  const fs::path shell = scratch() / "quiet_shell.obj";
+  write_obj(make_dome(80, 60, 40, {3.0, 0.2, 3}), shell);
+  r = run("run --quiet " + shell.string() + " --out " + (scratch() / "quiet_shell").string());
+  EXPECT_LE(r.status, 1);
+  EXPECT_EQ(r.err, "");
+  // A rotary-draw helix fails its straights check: exit 1, and not a word.
+  const fs::path axes = scratch() / "quiet_helix.csv";
+  std::string csv = "channel,point,x,y,z\n";
+  for (int k = 0; k < 400; ++k) {
+    const double t = k / std::hypot(60.0, 20 / (2 * M_PI));
+    csv += "h," + std::to_string(k) + "," + std::to_string(60 * std::cos(t)) + "," +
+           std::to_string(60 * std::sin(t)) + "," + std::to_string(20 / (2 * M_PI) * t) + "\n";
+  }
+  write_text(axes, csv);
+  const std::string bend = "bend " + axes.string() + " --process rotary-draw --out " +
+                           (scratch() / "quiet_bend").string();
+  r = run(bend);
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("check tube_min_straight"), std::string::npos) << r.err;
+  r = run(bend + " -q");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "");
+  const fs::path broken = scratch() / "quiet_broken.stp";
+  write_text(broken, "ISO-10303-21;\nEND-ISO-10303-21;\n");
+  r = run("run -q " + broken.string() + " --out " + (scratch() / "quiet_broken").string());
+  expect_one_error_line(r, broken.string() + ": not a readable STEP file");
+  EXPECT_EQ(r.out, "");
 }
 
 TEST(Cli, SpiralWritesAxesRegionsAndReport) {
@@ -451,12 +501,6 @@ TEST(Cli, LinkingIsChosenAndReported) {
   EXPECT_NE(r.err.find("--linking sideways"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(bad));
 }
-
-namespace {
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
-}  // namespace
 
 TEST(Cli, RunHelmetWritesTheContractFiles) {
   const fs::path out = scratch() / "run_helmet";
