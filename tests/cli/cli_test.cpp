@@ -72,6 +72,22 @@ void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
+/// axes.csv of one channel `h`: three turns of a helix of radius 60 and pitch 20, a point a mm.
+/// Free-form it bends within tolerance at min_clr 36; rotary-draw's 36 mm clamp cannot hold it.
+std::string helix_csv() {
+  std::string csv = "channel,point,x,y,z\n";
+  const double R = 60, c = 20 / (2 * M_PI), speed = std::hypot(R, c);
+  int k = 0;
+  for (double s = 0; s <= 3 * 2 * M_PI * speed; s += 1.0, ++k) {
+    const double t = s / speed;
+    char row[160];
+    std::snprintf(row, sizeof row, "h,%d,%.12g,%.12g,%.12g\n", k, R * std::cos(t), R * std::sin(t),
+                  c * t);
+    csv += row;
+  }
+  return csv;
+}
+
 void write_obj(const Mesh& m, const fs::path& path) {
   std::ofstream out(path);
   out.precision(17);
@@ -140,13 +156,7 @@ TEST(Cli, QuietPrintsNothingButErrors) {
   EXPECT_EQ(r.err, "");
   // A rotary-draw helix fails its straights check: exit 1, and not a word.
   const fs::path axes = scratch() / "quiet_helix.csv";
-  std::string csv = "channel,point,x,y,z\n";
-  for (int k = 0; k < 400; ++k) {
-    const double t = k / std::hypot(60.0, 20 / (2 * M_PI));
-    csv += "h," + std::to_string(k) + "," + std::to_string(60 * std::cos(t)) + "," +
-           std::to_string(60 * std::sin(t)) + "," + std::to_string(20 / (2 * M_PI) * t) + "\n";
-  }
-  write_text(axes, csv);
+  write_text(axes, helix_csv());
   const std::string bend = "bend " + axes.string() + " --process rotary-draw --out " +
                            (scratch() / "quiet_bend").string();
   r = run(bend);
@@ -691,26 +701,37 @@ TEST(Cli, TheJobsPartFileIsTakenFromTheJobsFolder) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// The command line's PART wins over the job's [part]; PART's own defaults stay (phone cover: PP,
-// 2.0 mm — it became ABS and 2.5 mm), the job's other keys apply over them, and a warning says
-// what was overridden.
+// The command line's PART wins over the job's [part]; PART's own defaults stay (the phone cover
+// keeps PP and 2.0 mm — it became ABS and 2.5 mm), the job's other keys apply over them, and a
+// warning says what was overridden.
 TEST(Cli, ThePartOnTheCommandLineWinsOverTheJobsPart) {
-  const fs::path job = scratch() / "names_helmet.toml";
-  write_text(job, "[part]\nbuiltin = \"helmet\"\n[process]\ncoolant_temp = 30\n");
-  const fs::path out = scratch() / "cover_over_helmet";
-  const Outcome r = run("run phone-cover --job " + job.string() + " --out " + out.string());
+  // A STEP box over a job that names the phone cover: the box's defaults (a file's: ABS, 2.5 mm,
+  // depth by the rules), not the cover's case study, with the job's coolant temperature.
+  const fs::path step = scratch() / "override_box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path job = scratch() / "names_cover.toml";
+  write_text(job, "[part]\nbuiltin = \"phone-cover\"\n[process]\ncoolant_temp = 30\n");
+  const fs::path out = scratch() / "box_over_cover";
+  Outcome r = run("run " + step.string() + " --job " + job.string() + " --out " + out.string());
   ASSERT_LE(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("warning: " + job.string() +
-                       ": [part] builtin = \"helmet\" is overridden by phone-cover"),
+                       ": [part] builtin = \"phone-cover\" is overridden by " + step.string()),
             std::string::npos)
       << r.err;
   const auto inputs = nlohmann::json::parse(slurp(out / "report.json"))["inputs"];
-  EXPECT_EQ(inputs["part"]["builtin"], "phone-cover");
-  EXPECT_EQ(inputs["part"]["file"], "");
-  EXPECT_EQ(inputs["part"]["thickness"], 2.0);
-  EXPECT_EQ(inputs["material"]["plastic"]["name"], "PP");
-  EXPECT_EQ(inputs["channel"]["bore"], 8.0);
+  EXPECT_EQ(inputs["part"]["file"], step.string());
+  EXPECT_EQ(inputs["part"]["builtin"], "");
+  EXPECT_EQ(inputs["part"]["thickness"], 2.5);
+  EXPECT_EQ(inputs["material"]["plastic"]["name"], "ABS");
+  EXPECT_EQ(inputs["channel"]["depth"], "auto");
   EXPECT_EQ(inputs["process"]["coolant_temp"], 30.0);
+  // The phone cover over a job that names the helmet keeps its PP: the rules say so when the
+  // job's ejection temperature is above PP's melt temperature (and stop there, quickly).
+  const fs::path helmet = scratch() / "names_helmet.toml";
+  write_text(helmet, "[part]\nbuiltin = \"helmet\"\n[material]\neject_temp = 300\n");
+  r = run("run -q phone-cover --job " + helmet.string() + " --out " +
+          (scratch() / "cover_over_helmet").string());
+  expect_one_error_line(r, "material PP: melt_temp");
 }
 
 // Settings that were accepted and then ignored are refused with one line naming the key: a bend
@@ -844,16 +865,7 @@ TEST(Cli, RunReadsAStepPart) {
 
 TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
   // A helix of radius 60 (curvature radius 60.17) bends within tolerance at min_clr 36.
-  std::string csv = "channel,point,x,y,z\n";
-  const double R = 60, c = 20 / (2 * M_PI), speed = std::hypot(R, c);
-  int k = 0;
-  for (double s = 0; s <= 3 * 2 * M_PI * speed; s += 1.0, ++k) {
-    const double t = s / speed;
-    char row[160];
-    std::snprintf(row, sizeof row, "h,%d,%.12g,%.12g,%.12g\n", k, R * std::cos(t), R * std::sin(t),
-                  c * t);
-    csv += row;
-  }
+  const std::string csv = helix_csv();
   const fs::path axes = scratch() / "helix_axes.csv";
   write_text(axes, csv);
   const fs::path out = scratch() / "bend_out";
@@ -927,4 +939,69 @@ TEST(Cli, AnOpenPartIsOffsetAsAShellWithAWarning) {
   EXPECT_EQ(report["part"]["closed"], false);
   EXPECT_EQ(report["offset"]["field"], "unsigned");
   EXPECT_GE(report["channels"].size(), 1u);
+}
+
+// One test per exit status of the contract: 0 all done and passed; 1 written, every file there,
+// and a check failed; 2 invalid input and nothing written, not even a staging folder; 3 an
+// internal failure.
+TEST(Cli, ExitStatus0WhenEveryCheckPasses) {
+  const fs::path out = scratch() / "exit0";
+  const Outcome r = run("spiral dome --pitch 20 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_FALSE(report["checks"].empty());
+  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  for (const char* f : {"axes.csv", "regions.csv", ".spiralcool-manifest"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+TEST(Cli, ExitStatus1ComesWithACompleteOutputDirectory) {
+  const fs::path axes = scratch() / "exit1_helix.csv";
+  write_text(axes, helix_csv());
+  const fs::path out = scratch() / "exit1";
+  const Outcome r = run("bend " + axes.string() + " --process rotary-draw --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.err;
+  // Every file bend writes, complete: the contract's tables with their headers, and the report.
+  std::set<std::string> files;
+  for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "report.json", "tube_h_lra.csv",
+                                          "tube_h_machine.csv", "tube_h_xyz.csv"}));
+  EXPECT_EQ(slurp(out / "tube_h_xyz.csv").rfind("point,x,y,z,clr\n", 0), 0u);
+  EXPECT_EQ(slurp(out / "tube_h_lra.csv").rfind("bend,l,r,a,clr\n", 0), 0u);
+  EXPECT_EQ(slurp(out / "tube_h_machine.csv").rfind("bend,y,b,c,clr\n", 0), 0u);
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  bool listed = false;
+  for (const auto& c : report["checks"])
+    listed = listed || (c["name"] == "tube_min_straight" && c["pass"] == false);
+  EXPECT_TRUE(listed) << report["checks"].dump();
+  EXPECT_NE(r.err.find("check tube_min_straight (channel h) failed"), std::string::npos) << r.err;
+  expect_no_leftovers(out);
+}
+
+TEST(Cli, ExitStatus2LeavesNothingWritten) {
+  // Found while reading the job, and found only once the tubes are bent (the staging folder
+  // exists by then): neither leaves an output or a staging folder.
+  const fs::path axes = scratch() / "exit2_helix.csv";
+  write_text(axes, helix_csv());
+  const fs::path bad = scratch() / "exit2_bad.toml", late = scratch() / "exit2_late.toml";
+  write_text(bad, "[tube]\nod = \"twelve\"\n");
+  write_text(late, "[bender]\nspringback_fixed = -200\n");
+  for (const fs::path& job : {bad, late}) {
+    const fs::path out = scratch() / ("exit2_" + job.stem().string());
+    const Outcome r =
+        run("bend " + axes.string() + " --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": ");
+    EXPECT_FALSE(fs::exists(out)) << job;
+    expect_no_leftovers(out);
+  }
+}
+
+TEST(Cli, ExitStatus3ForAnInternalFailure) {
+  // /proc takes no new folder, not even from root: the output directory cannot be created.
+  const Outcome r = run("spiral dome --pitch 20 --out /proc/spiralcool/out");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("error: /proc/spiralcool/out: cannot create", 0), 0u) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists("/proc/spiralcool"));
 }
