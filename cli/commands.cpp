@@ -91,7 +91,6 @@ void write_tube_tables(const StagedDirectory& out, const std::string& id, const 
 
 }  // namespace
 
-
 int run_bdm(const BdmFlags& f, const CommonFlags& common) {
   const Console console(common.quiet);
   std::error_code ec;
@@ -456,6 +455,10 @@ int failed_checks(const Console& console, const PartDesign& d, const Tubes& tube
 }  // namespace
 
 int run_run(const RunFlags& f, const CommonFlags& common) {
+  if (f.list_keys) {
+    std::cout << job_keys_table();
+    return 0;
+  }
   const Console console(common.quiet);
   Stopwatch clock;
   const Job job = run_job(f, console);

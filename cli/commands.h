@@ -30,9 +30,10 @@ struct SpiralFlags {
 };
 
 struct RunFlags {
-  std::string part;  ///< file or embedded name; empty: the job's, else helmet
-  std::string job;   ///< job file, or empty
-  std::string out;   ///< empty: the job's [output] dir
+  std::string part;        ///< file or embedded name; empty: the job's, else helmet
+  std::string job;         ///< job file, or empty
+  std::string out;         ///< empty: the job's [output] dir
+  bool list_keys = false;  ///< print the job file's keys and exit
 };
 
 struct BendFlags {

@@ -213,8 +213,10 @@ const std::vector<Key<Job>>& job_keys() {
                   "the plastic's melt temperature, °C (over the named plastic's)")
           .folded(),
       // [process]
-      number<Job>("process", "cycle_time", &Job::cycle_time_s, 20, kPositive, "s"),
-      number<Job>("process", "coolant_temp", &Job::coolant_temp_c, 25, kAny, "°C"),
+      number<Job>("process", "cycle_time", &Job::cycle_time_s, 20, kPositive,
+                  "the molding cycle, s"),
+      number<Job>("process", "coolant_temp", &Job::coolant_temp_c, 25, kAny,
+                  "coolant inlet temperature, °C"),
       number<Job>("process", "flow_lpm", &Job::flow_lpm, 6, kPositive, "coolant flow, l/min"),
       number<Job>("process", "target_reynolds", &Job::target_reynolds, nullptr, kPositive,
                   "a Reynolds number to size the flow for, instead of flow_lpm"),
@@ -281,7 +283,7 @@ const std::vector<Key<Job>>& job_keys() {
                 "the tube end the bender starts from"),
       // [mold]
       key<Job>("mold", "block", &Job::block, std::monostate{},
-               "[xmin, ymin, zmin, xmax, ymax, zmax]; auto: the part's box + margin")
+               "the mold block, mm; auto: the part's box + margin")
           .automatic(),
       number<Job>("mold", "margin", &Job::block_margin_mm, 40, kAny,
                   "the auto block's margin round the part, mm"),
@@ -320,9 +322,9 @@ const std::vector<Key<EjectorPin>>& pin_keys() {
 const std::vector<Key<KeepOutSpec>>& keep_out_keys() {
   static const std::vector<Key<KeepOutSpec>> keys = {
       key<KeepOutSpec>("keep_out", "box", &KeepOutSpec::box, std::monostate{},
-                       "[xmin, ymin, zmin, xmax, ymax, zmax]"),
+                       "a box no tube may enter (give box or cylinder), mm"),
       key<KeepOutSpec>("keep_out", "cylinder", ByHand{}, std::monostate{},
-                       "{at, direction, diameter}"),
+                       "a cylinder no tube may enter: {at, direction, diameter}"),
       number<KeepOutSpec>("keep_out", "clearance", &KeepOutSpec::clearance_mm, 0, kNonNegative,
                           "mm"),
       point<KeepOutSpec>("keep_out.cylinder", "at", &KeepOutSpec::at, Point{0, 0, 0},
@@ -734,7 +736,85 @@ KeepOutSpec read_keep_out(const Reader& in, const toml::table& t, const std::str
   return z;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The table as text, for `spiralcool run --list-keys`.
+
+std::string default_text(const KeyInfo& k) {
+  if (k.required) return "(required)";
+  if (const auto* v = std::get_if<double>(&k.fallback)) return format_number(*v);
+  if (const auto* v = std::get_if<bool>(&k.fallback)) return *v ? "true" : "false";
+  if (const auto* v = std::get_if<std::string>(&k.fallback)) return "\"" + *v + "\"";
+  if (const auto* v = std::get_if<Point>(&k.fallback))
+    return "[" + format_number((*v)[0]) + ", " + format_number((*v)[1]) + ", " +
+           format_number((*v)[2]) + "]";
+  if (k.derived_from) return k.derived_from;
+  if (k.none) return k.none;
+  return "(none)";
+}
+
+template <class T>
+std::string accepts(const Key<T>& k) {
+  std::vector<std::string> words;
+  for (const auto& w : k.words) words.push_back("\"" + w + "\"");
+  if (!words.empty()) return join(words, " or ");
+  const Range& r = k.range;
+  std::string number = r.lo == 0 && r.lo_open && r.hi == HUGE_VAL    ? "a number > 0"
+                       : r.lo == 0 && !r.lo_open && r.hi == HUGE_VAL ? "a number >= 0"
+                       : r.lo == -HUGE_VAL && r.hi == HUGE_VAL
+                           ? "a number"
+                           : std::string("a number in ") + (r.lo_open ? "(" : "[") +
+                                 format_number(r.lo) + ", " + format_number(r.hi) +
+                                 (r.hi_open ? ")" : "]");
+  return std::visit(
+      [&](auto at) -> std::string {
+        using S = decltype(at);
+        if constexpr (std::is_same_v<S, double T::*>) return number;
+        if constexpr (std::is_same_v<S, std::optional<double> T::*>)
+          return number + (k.none ? std::string(" or \"") + k.none + "\"" : "");
+        if constexpr (std::is_same_v<S, std::string T::*>) return "a string";
+        if constexpr (std::is_same_v<S, bool T::*>) return "true or false";
+        if constexpr (std::is_same_v<S, Point T::*>)
+          return k.nonzero ? "[x, y, z], not zero" : "[x, y, z]";
+        if constexpr (std::is_same_v<S, Box T::*>) return "[xmin, ymin, zmin, xmax, ymax, zmax]";
+        if constexpr (std::is_same_v<S, std::optional<Box> T::*>)
+          return "[xmin, ymin, zmin, xmax, ymax, zmax] or \"auto\"";
+        if constexpr (std::is_same_v<S, std::vector<double> T::*>) return "[radius, ...], each > 0";
+        if constexpr (std::is_same_v<S, PlasticMaterial T::*> ||
+                      std::is_same_v<S, MoldMaterial T::*>)
+          return "a library name or an inline table";
+        return "an inline table";
+      },
+      k.slot);
+}
+
+/// "[channel] bore", "[[ejector_pin]] at", "[[keep_out]] cylinder.at", "[material] plastic.name".
+std::string row_name(const std::string& section, const std::string& name) {
+  if (section == "ejector_pin" || section == "keep_out") return "[[" + section + "]] " + name;
+  if (section == "keep_out.cylinder") return "[[keep_out]] cylinder." + name;
+  const size_t dot = section.find('.');
+  if (dot != std::string::npos)
+    return "[" + section.substr(0, dot) + "] " + section.substr(dot + 1) + "." + name;
+  return "[" + section + "] " + name;
+}
+
+template <class T>
+void add_rows(std::string& out, const std::vector<Key<T>>& keys) {
+  for (const Key<T>& k : keys)
+    out += "| `" + row_name(k.section, k.name) + "` | " + default_text(k) + " | " + accepts(k) +
+           " | " + k.help + " |\n";
+}
+
 }  // namespace
+
+std::string job_keys_table() {
+  std::string out = "| key | default | accepts | meaning |\n|---|---|---|---|\n";
+  add_rows(out, job_keys());
+  add_rows(out, plastic_keys());
+  add_rows(out, mold_keys());
+  add_rows(out, pin_keys());
+  add_rows(out, keep_out_keys());
+  return out;
+}
 
 EjectorPin::EjectorPin() {
   set_defaults(*this, pin_keys());

@@ -123,6 +123,10 @@ Job read_job(const std::string& path, const std::string& part = "");
 /// \throw InputError for a contradiction.
 void check_job(const Job& job);
 
+/// Every key of the job file as a Markdown table — key, default, what it accepts, meaning — from
+/// the key table (`spiralcool run --list-keys`).
+std::string job_keys_table();
+
 /// Fills `job.echo` from the job's values.
 void echo_job(Job& job);
 

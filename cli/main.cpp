@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
                       "(helmet, phone-cover); default: the job's [part], else helmet. Given "
                       "with --job, it wins over the job's [part]");
   run_cmd->add_option("--job", run.job, "job file (TOML, docs/job-file.md)");
+  run_cmd->add_flag("--list-keys", run.list_keys,
+                    "print every job-file key with its default, what it accepts and its meaning");
   run_cmd->add_option("--out", run.out, "output directory (default: the job's [output] dir, out)");
   run_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 

@@ -140,6 +140,19 @@ TEST(Cli, RunHelpSaysPartMayBeAStepFile) {
   EXPECT_NE(r.out.find("STEP file (.step, .stp)"), std::string::npos) << r.out;
 }
 
+// The job file's keys, printed from the one table reading and the echo come from.
+TEST(Cli, ListKeysPrintsEveryJobKey) {
+  const Outcome r = run("run --list-keys");
+  EXPECT_EQ(r.status, 0);
+  for (const char* row :
+       {"| `[bender] max_angle` | 180 | a number in (0, 180] |", "| `[channel] depth` | auto |",
+        "| `[tube] material` | \"Cu-DHP R220\" | \"Cu-DHP R220\", \"Cu-DHP R250\" or \"Cu-DHP "
+        "R290\" |",
+        "| `[bender] min_clr` | 3 x od |", "| `[[ejector_pin]] at` | (required) |",
+        "| `[[keep_out]] cylinder.diameter` | (required) |", "| `[output] drawings` | true |"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << " in\n" << r.out;
+}
+
 // --quiet silences everything but the error line: warnings (repairs, an open part) and the
 // failed-check lines too; and a broken STEP file gets our one line, not OpenCASCADE's own.
 TEST(Cli, QuietPrintsNothingButErrors) {
