@@ -167,15 +167,12 @@ TEST(Cli, QuietPrintsNothingButErrors) {
   r = run("run --quiet " + shell.string() + " --out " + (scratch() / "quiet_shell").string());
   EXPECT_LE(r.status, 1);
   EXPECT_EQ(r.err, "");
-  // A rotary-draw helix fails its straights check: exit 1, and not a word.
+  // A rotary-draw helix fails its straights check (ExitStatus1… sees the line without -q): exit
+  // 1, and not a word.
   const fs::path axes = scratch() / "quiet_helix.csv";
   write_text(axes, helix_csv());
-  const std::string bend = "bend " + axes.string() + " --process rotary-draw --out " +
-                           (scratch() / "quiet_bend").string();
-  r = run(bend);
-  ASSERT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("check tube_min_straight"), std::string::npos) << r.err;
-  r = run(bend + " -q");
+  r = run("bend -q " + axes.string() + " --process rotary-draw --out " +
+          (scratch() / "quiet_bend").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "");
   const fs::path broken = scratch() / "quiet_broken.stp";
