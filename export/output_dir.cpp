@@ -116,6 +116,14 @@ StagedDirectory::StagedDirectory(const fs::path& final_dir, const std::vector<fs
     if (!is_empty_directory(dest) && !read_manifest(dest, final_dir.string()))
       throw InputError(not_ours(final_dir.string()));
   }
+  // A file where a folder of the path should be is the user's mistake, not a failure to write.
+  for (fs::path p = dest.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+    if (occupied(p)) {
+      if (!fs::is_directory(p, ec))
+        throw InputError(final_dir.string() + ": " + p.string() +
+                         " is a file, so the output directory cannot be made there");
+      break;
+    }
   fs::create_directories(dest.parent_path(), ec);
   staging_ = dest.parent_path() / ("." + dest.filename().string() + ".partial-" + unique_suffix());
   fs::remove_all(staging_, ec);

@@ -23,8 +23,8 @@ class StagedDirectory {
  public:
   /// Checks final_dir before any work is done.
   /// \throw InputError when final_dir is or contains one of `inputs`, exists but is not a
-  /// directory, or is a non-empty directory without a manifest (or with one that lists a path
-  /// outside it).
+  /// directory (or lies under a file), or is a non-empty directory without a manifest (or with one
+  /// that lists a path outside it).
   /// \throw ExportError when the staging folder cannot be created.
   StagedDirectory(const std::filesystem::path& final_dir,
                   const std::vector<std::filesystem::path>& inputs);

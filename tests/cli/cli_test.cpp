@@ -801,6 +801,8 @@ TEST(Cli, UserMistakesAreExit2) {
     expect_one_error_line(run(cmd + " --out " + file.string()),
                           file.string() + ": exists and is not a directory");
   EXPECT_EQ(slurp(file), "not a directory");
+  expect_one_error_line(run("spiral dome --pitch 20 --out " + (file / "out").string()),
+                        file.string() + " is a file");
   const fs::path dir = scratch() / "a_directory";
   fs::create_directories(dir);
   expect_one_error_line(run("bdm dome --out " + dir.string()), dir.string() + ": is a directory");
