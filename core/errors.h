@@ -1,7 +1,8 @@
 #pragma once
 /// \file errors.h
 /// The small exception hierarchy every stage throws from. The CLI maps each kind to an exit status
-/// (contract.md): InputError → 2, DesignError → 1 after the design is written, anything else → 3.
+/// (contract.md): InputError and DesignError → 2 (found before anything is written: exit 1 only
+/// ever comes with a complete output), ExportError and anything else → 3.
 
 #include <stdexcept>
 #include <string>

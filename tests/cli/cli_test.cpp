@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,26 @@ Outcome run(const std::string& args, const std::string& prefix = "") {
   return r;
 }
 
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+/// axes.csv of one channel `h`: three turns of a helix of radius 60 and pitch 20, a point a mm.
+/// Free-form it bends within tolerance at min_clr 36; rotary-draw's 36 mm clamp cannot hold it.
+std::string helix_csv() {
+  std::string csv = "channel,point,x,y,z\n";
+  const double R = 60, c = 20 / (2 * M_PI), speed = std::hypot(R, c);
+  int k = 0;
+  for (double s = 0; s <= 3 * 2 * M_PI * speed; s += 1.0, ++k) {
+    const double t = s / speed;
+    char row[160];
+    std::snprintf(row, sizeof row, "h,%d,%.12g,%.12g,%.12g\n", k, R * std::cos(t), R * std::sin(t),
+                  c * t);
+    csv += row;
+  }
+  return csv;
+}
+
 void write_obj(const Mesh& m, const fs::path& path) {
   std::ofstream out(path);
   out.precision(17);
@@ -108,7 +129,57 @@ TEST(Cli, VersionNamesTheLibraries) {
   const Outcome r = run("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("spiralcool 0."), std::string::npos);
-  EXPECT_NE(r.out.find("OpenMesh 9"), std::string::npos);
+  for (const char* library : {"OpenMesh 9", "Eigen 3.", "OpenVDB ", "TBB ", "OpenCASCADE 7.",
+                              "CLI11 ", "nlohmann-json 3.", "toml++ 3."})
+    EXPECT_NE(r.out.find(library), std::string::npos) << library << " in\n" << r.out;
+}
+
+TEST(Cli, RunHelpSaysPartMayBeAStepFile) {
+  const Outcome r = run("run --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("STEP file (.step, .stp)"), std::string::npos) << r.out;
+}
+
+// The job file's keys, printed from the one table reading and the echo come from.
+TEST(Cli, ListKeysPrintsEveryJobKey) {
+  const Outcome r = run("run --list-keys");
+  EXPECT_EQ(r.status, 0);
+  for (const char* row :
+       {"| `[bender] max_angle` | 180 | a number in (0, 180] |", "| `[channel] depth` | auto |",
+        "| `[tube] material` | \"Cu-DHP R220\" | \"Cu-DHP R220\", \"Cu-DHP R250\" or \"Cu-DHP "
+        "R290\" |",
+        "| `[bender] min_clr` | 3 x od |", "| `[[ejector_pin]] at` | (required) |",
+        "| `[[keep_out]] cylinder.diameter` | (required) |", "| `[output] drawings` | true |"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << " in\n" << r.out;
+}
+
+// --quiet silences everything but the error line: warnings (repairs, an open part) and the
+// failed-check lines too; and a broken STEP file gets our one line, not OpenCASCADE's own.
+TEST(Cli, QuietPrintsNothingButErrors) {
+  const fs::path quads = scratch() / "quiet_quads.obj";
+  std::ofstream(quads) << "v 0 0 0\nv 10 0 0\nv 20 0 0\nv 0 10 0\nv 10 10 0\nv 20 10 0\n"
+                          "f 1 2 5 4\nf 2 3 6 5\n";
+  Outcome r = run("bdm -q " + quads.string() + " --out " + (scratch() / "quiet.csv").string());
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  const fs::path shell = scratch() / "quiet_shell.obj";
+  write_obj(make_dome(80, 60, 40, {3.0, 0.2, 3}), shell);
+  r = run("run --quiet " + shell.string() + " --out " + (scratch() / "quiet_shell").string());
+  EXPECT_LE(r.status, 1);
+  EXPECT_EQ(r.err, "");
+  // A rotary-draw helix fails its straights check (ExitStatus1… sees the line without -q): exit
+  // 1, and not a word.
+  const fs::path axes = scratch() / "quiet_helix.csv";
+  write_text(axes, helix_csv());
+  r = run("bend -q " + axes.string() + " --process rotary-draw --out " +
+          (scratch() / "quiet_bend").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "");
+  const fs::path broken = scratch() / "quiet_broken.stp";
+  write_text(broken, "ISO-10303-21;\nEND-ISO-10303-21;\n");
+  r = run("run -q " + broken.string() + " --out " + (scratch() / "quiet_broken").string());
+  expect_one_error_line(r, broken.string() + ": not a readable STEP file");
+  EXPECT_EQ(r.out, "");
 }
 
 TEST(Cli, SpiralWritesAxesRegionsAndReport) {
@@ -132,10 +203,13 @@ TEST(Cli, SpiralWritesAxesRegionsAndReport) {
   EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
   for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   EXPECT_TRUE(report["timing_ms"].contains("boundary_distance"));
-  // Nothing but the three files, and no staging folder left beside them.
-  int files = 0;
-  for (auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
-  EXPECT_EQ(files, 3);
+  // Nothing but the three files and the manifest listing them, and no staging folder beside.
+  std::set<std::string> files;
+  for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "axes.csv", "regions.csv",
+                                          "report.json"}));
+  const std::string manifest = slurp(out / ".spiralcool-manifest");
+  EXPECT_NE(manifest.find("\naxes.csv\nregions.csv\nreport.json\n"), std::string::npos) << manifest;
   for (auto& e : fs::directory_iterator(scratch()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
@@ -358,13 +432,78 @@ TEST(Cli, NeverReplacesTheDirectoryHoldingTheInput) {
   EXPECT_EQ(slurp(dir / "disk.obj"), slurp(disk_obj()));
 }
 
-TEST(Cli, ReplacesAnOlderResultWhole) {
+namespace {
+// No staging folder (.NAME.partial-*) or set-aside folder (.NAME.old-*) left beside `out`.
+void expect_no_leftovers(const fs::path& out) {
+  for (auto& e : fs::directory_iterator(out.parent_path())) {
+    const std::string name = e.path().filename().string();
+    EXPECT_NE(name.rfind("." + out.filename().string() + ".", 0), 0u) << e.path();
+  }
+}
+}  // namespace
+
+// The data-loss report: `run phone-cover --out proj` deleted the CAD file and the notes folder
+// that proj held. A non-empty directory SpiralCool did not write is refused before any work.
+TEST(Cli, RefusesADirectoryItDidNotWrite) {
+  const fs::path proj = scratch() / "proj";
+  fs::create_directories(proj / "notes");
+  std::ofstream(proj / "cover.step") << "ISO-10303-21;\n";
+  std::ofstream(proj / "notes" / "todo.txt") << "ask about the gate\n";
+  const std::string surface = disk_obj().string(), axes = (scratch() / "refuse_axes.csv").string();
+  std::ofstream(axes) << "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n";
+  for (const std::string& cmd :
+       {std::string("run phone-cover"), "spiral " + surface + " --pitch 10", "bend " + axes}) {
+    const Outcome r = run(cmd + " --out " + proj.string());
+    expect_one_error_line(r, proj.string());
+    EXPECT_NE(r.err.find("did not write it"), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_EQ(slurp(proj / "cover.step"), "ISO-10303-21;\n") << cmd;
+    EXPECT_EQ(slurp(proj / "notes" / "todo.txt"), "ask about the gate\n") << cmd;
+    expect_no_leftovers(proj);
+  }
+}
+
+// In an earlier output SpiralCool replaces its own files — all of them, those this run does not
+// write too — and keeps whatever else the user put there.
+TEST(Cli, ReplacesOnlyItsOwnFilesInAnEarlierOutput) {
   const fs::path out = scratch() / "replace";
-  fs::create_directories(out);
-  std::ofstream(out / "stale.txt") << "old";
   ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + out.string()).status, 0);
-  EXPECT_FALSE(fs::exists(out / "stale.txt"));
-  EXPECT_TRUE(fs::exists(out / "report.json"));
+  fs::create_directories(out / "notes");
+  std::ofstream(out / "notes" / "todo.txt") << "mine";
+  std::ofstream(out / "mine.txt") << "mine too";
+  // bend writes other files than spiral: spiral's axes.csv and regions.csv go, being its own.
+  std::string csv = "channel,point,x,y,z\n";
+  for (int k = 0; k <= 40; ++k)
+    csv += "1," + std::to_string(k) + "," + std::to_string(60 * std::cos(0.05 * k)) + "," +
+           std::to_string(60 * std::sin(0.05 * k)) + ",0\n";
+  const fs::path axes = scratch() / "replace_axes.csv";
+  std::ofstream(axes) << csv;
+  const Outcome r = run("bend " + axes.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_EQ(slurp(out / "mine.txt"), "mine too");
+  EXPECT_EQ(slurp(out / "notes" / "todo.txt"), "mine");
+  EXPECT_FALSE(fs::exists(out / "axes.csv"));
+  EXPECT_FALSE(fs::exists(out / "regions.csv"));
+  EXPECT_TRUE(fs::exists(out / "tube_1_lra.csv"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["command"], "bend");
+  const std::string manifest = slurp(out / ".spiralcool-manifest");
+  EXPECT_EQ(manifest.find("mine.txt"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\ntube_1_lra.csv\n"), std::string::npos) << manifest;
+  expect_no_leftovers(out);
+  // A file of the name it would write that the manifest does not list is the user's: refused.
+  const fs::path marked = scratch() / "marked";
+  fs::create_directories(marked);
+  std::ofstream(marked / ".spiralcool-manifest") << "# Written by spiralcool\naxes.csv\n";
+  std::ofstream(marked / "report.json") << "{\"mine\": true}";
+  const Outcome m = run("spiral " + disk_obj().string() + " --pitch 10 --out " + marked.string());
+  expect_one_error_line(m, (marked / "report.json").string());
+  EXPECT_EQ(slurp(marked / "report.json"), "{\"mine\": true}");
+  EXPECT_FALSE(fs::exists(marked / "axes.csv"));
+  expect_no_leftovers(marked);
+  // A manifest that lists a path outside its directory is not SpiralCool's.
+  std::ofstream(marked / ".spiralcool-manifest") << "../disk.obj\n";
+  expect_one_error_line(
+      run("spiral " + disk_obj().string() + " --pitch 10 --out " + marked.string()), "../disk.obj");
+  EXPECT_TRUE(fs::exists(disk_obj()));
 }
 
 TEST(Cli, LinkingIsChosenAndReported) {
@@ -382,12 +521,6 @@ TEST(Cli, LinkingIsChosenAndReported) {
   EXPECT_NE(r.err.find("--linking sideways"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(bad));
 }
-
-namespace {
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
-}  // namespace
 
 TEST(Cli, RunHelmetWritesTheContractFiles) {
   const fs::path out = scratch() / "run_helmet";
@@ -546,6 +679,185 @@ TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
   EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
 }
 
+// docs/job-file.md: a job without [part] runs helmet. (It said "error: : no such file".) The pin
+// outside helmet's block stops the run early, naming the part it was checked against.
+TEST(Cli, AJobWithoutPartRunsHelmet) {
+  const fs::path job = scratch() / "no_part.toml";
+  write_text(job, "[[ejector_pin]]\nat = [0, 0, 900]\n");
+  const fs::path out = scratch() / "no_part_out";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+  expect_one_error_line(r, job.string() + ": helmet: ejector pin 1 at");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A relative [part] file is found beside the job file, wherever the command runs; an error about
+// it names the job file and the key.
+TEST(Cli, TheJobsPartFileIsTakenFromTheJobsFolder) {
+  const fs::path dir = scratch() / "job_folder";
+  fs::create_directories(dir);
+  write_text(dir / "tiny.obj",
+             "v 0 0 0\nv 5 0 0\nv 0 5 0\nv 0 0 5\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  write_text(dir / "job.toml", "[part]\nfile = \"tiny.obj\"\n");
+  write_text(dir / "missing.toml", "[part]\nfile = \"nothere.stl\"\n");
+  const fs::path out = scratch() / "job_folder_out";
+  // From another working directory: the part is read (and found too small for one pitch).
+  Outcome r =
+      run("run --job " + (dir / "job.toml").string() + " --out " + out.string(), "cd / && ");
+  expect_one_error_line(r, (dir / "tiny.obj").string() + ": the part");
+  EXPECT_NE(r.err.find("smaller than one channel pitch"), std::string::npos) << r.err;
+  r = run("run --job " + (dir / "missing.toml").string() + " --out " + out.string(), "cd / && ");
+  expect_one_error_line(r, (dir / "missing.toml").string() + ": [part] file: " +
+                               (dir / "nothere.stl").string() + ": no such file");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The command line's PART wins over the job's [part]; PART's own defaults stay (the phone cover
+// keeps PP and 2.0 mm — it became ABS and 2.5 mm), the job's other keys apply over them, and a
+// warning says what was overridden.
+TEST(Cli, ThePartOnTheCommandLineWinsOverTheJobsPart) {
+  // A STEP box over a job that names the phone cover: the box's defaults (a file's: ABS, 2.5 mm,
+  // depth by the rules), not the cover's case study, with the job's coolant temperature.
+  const fs::path step = scratch() / "override_box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path job = scratch() / "names_cover.toml";
+  write_text(job, "[part]\nbuiltin = \"phone-cover\"\n[process]\ncoolant_temp = 30\n");
+  const fs::path out = scratch() / "box_over_cover";
+  Outcome r = run("run " + step.string() + " --job " + job.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("warning: " + job.string() +
+                       ": [part] builtin = \"phone-cover\" is overridden by " + step.string()),
+            std::string::npos)
+      << r.err;
+  const auto inputs = nlohmann::json::parse(slurp(out / "report.json"))["inputs"];
+  EXPECT_EQ(inputs["part"]["file"], step.string());
+  EXPECT_EQ(inputs["part"]["builtin"], "");
+  EXPECT_EQ(inputs["part"]["thickness"], 2.5);
+  EXPECT_EQ(inputs["material"]["plastic"]["name"], "ABS");
+  EXPECT_EQ(inputs["channel"]["depth"], "auto");
+  EXPECT_EQ(inputs["process"]["coolant_temp"], 30.0);
+  // The phone cover over a job that names the helmet keeps its PP: the rules say so when the
+  // job's ejection temperature is above PP's melt temperature (and stop there, quickly).
+  const fs::path helmet = scratch() / "names_helmet.toml";
+  write_text(helmet, "[part]\nbuiltin = \"helmet\"\n[material]\neject_temp = 300\n");
+  r = run("run -q phone-cover --job " + helmet.string() + " --out " +
+          (scratch() / "cover_over_helmet").string());
+  expect_one_error_line(r, "material PP: melt_temp");
+}
+
+// Settings that were accepted and then ignored are refused with one line naming the key: a bend
+// beyond the contract's 180°, dies and clamp on a free-form bender, a rotary-draw min_clr no die
+// can bend, and a tube material outside the table.
+TEST(Cli, SettingsTheBenderWouldIgnoreAreRefused) {
+  struct Case {
+    const char* name;
+    std::string job;
+    std::string expect;
+  };
+  const Case cases[] = {
+      {"max_angle", "[bender]\nmax_angle = 270\n", "[bender] max_angle: 270; must lie in (0, 180]"},
+      {"max_angle_0", "[bender]\nmax_angle = 0\n", "[bender] max_angle: 0; must lie in (0, 180]"},
+      {"freeform_dies", "[bender]\ndies = [36, 40]\n",
+       "[bender] dies: only for the rotary-draw process, and the bender is freeform"},
+      {"freeform_clamp", "[bender]\nprocess = \"freeform\"\nclamp = 20\n",
+       "[bender] clamp: only for the rotary-draw process"},
+      {"clr_above_dies", "[bender]\nprocess = \"rotary-draw\"\nmin_clr = 50\ndies = [36, 40]\n",
+       "[bender] min_clr: 50 mm is larger than every die (36, 40 mm)"},
+      {"brass", "[tube]\nmaterial = \"brass\"\n",
+       "[tube] material: \"brass\" (allowed: Cu-DHP R220, Cu-DHP R250, Cu-DHP R290)"},
+  };
+  for (const Case& c : cases) {
+    const fs::path job = scratch() / (std::string(c.name) + ".toml");
+    write_text(job, c.job);
+    const fs::path out = scratch() / (std::string(c.name) + "_out");
+    SCOPED_TRACE(c.name);
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": " + c.expect);
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+  const fs::path axes = scratch() / "ignored_axes.csv";
+  write_text(axes, "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n");
+  const fs::path out = scratch() / "ignored_bend";
+  const std::string bend = "bend " + axes.string() + " --out " + out.string();
+  expect_one_error_line(run(bend + " --die 40"), "--die: only for the rotary-draw process");
+  expect_one_error_line(run(bend + " --clamp 10"), "--clamp: only for the rotary-draw process");
+  expect_one_error_line(run(bend + " --process rotary-draw --die 36 --min-clr 50"),
+                        "--min-clr: 50 mm is larger than every die (36 mm)");
+  EXPECT_FALSE(fs::exists(out));
+  // The same flags with the process they belong to are taken.
+  EXPECT_LE(run(bend + " --process rotary-draw --die 40 --clamp 10").status, 1);
+  EXPECT_TRUE(fs::exists(out / "report.json"));
+}
+
+// User mistakes that ended as "internal failure" (exit 3), or with exit 1 and nothing written: an
+// --out that names a file, a bdm --out that names a directory, a directory as SURFACE, and a
+// springback that turns a bend negative. Each is exit 2 with one line.
+TEST(Cli, UserMistakesAreExit2) {
+  const fs::path file = scratch() / "a_file";
+  write_text(file, "not a directory");
+  const fs::path axes = scratch() / "mistake_axes.csv";
+  write_text(axes, "channel,point,x,y,z\n1,0,0,0,0\n1,1,100,0,0\n1,2,100,100,0\n");
+  for (const std::string& cmd :
+       {std::string("run helmet"), std::string("spiral dome --pitch 20"), "bend " + axes.string()})
+    expect_one_error_line(run(cmd + " --out " + file.string()),
+                          file.string() + ": exists and is not a directory");
+  EXPECT_EQ(slurp(file), "not a directory");
+  expect_one_error_line(run("spiral dome --pitch 20 --out " + (file / "out").string()),
+                        file.string() + " is a file");
+  const fs::path dir = scratch() / "a_directory";
+  fs::create_directories(dir);
+  expect_one_error_line(run("bdm dome --out " + dir.string()), dir.string() + ": is a directory");
+  const Outcome r = run("spiral " + dir.string() + " --pitch 10 --out " + (dir / "o").string());
+  expect_one_error_line(r, dir.string() + ": is a directory");
+  EXPECT_EQ(r.err.find("extension"), std::string::npos) << r.err;
+  // The springback is found only when the tubes are bent, after the staging folder exists.
+  const fs::path step = scratch() / "springback_box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path job = scratch() / "springback.toml";
+  write_text(job, "[bender]\nspringback_fixed = -200\n");
+  const fs::path out = scratch() / "springback_out";
+  // (--quiet: the STEP box's merged vertices are a warning.)
+  const Outcome s =
+      run("run -q " + step.string() + " --job " + job.string() + " --out " + out.string());
+  expect_one_error_line(s, job.string() + ": [bender] springback_fixed: ");
+  EXPECT_NE(s.err.find("springback makes bend"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(out));
+  expect_no_leftovers(out);
+}
+
+// Exit 1 only ever comes with a complete output: a design that cannot be made, found before
+// anything is written, is exit 2 with one line (a depth at or below half the bore was exit 1 with
+// nothing written). Numbers in the line are written short ("4 mm", not "4.000000 mm").
+TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
+  struct Case {
+    const char* name;
+    std::string job;
+    std::string expect;
+  };
+  const Case cases[] = {
+      {"depth_4", "[channel]\ndepth = 4\n",
+       "[channel] depth: 4 mm is not more than half the bore (5 mm)"},
+      {"pitch_5", "[channel]\npitch = 5\n", "[channel] pitch: 5 mm is less than the bore (10 mm)"},
+      // Derived by the rules: 0.1 of the diffusion depth, below half the bore.
+      {"depth_derived", "[channel]\ndepth = \"auto\"\ndepth_reduction = 0.9\n",
+       "helmet: channel depth"},
+      {"short_numbers", "[channel]\nbore = -8\n", "[channel] bore: -8; must be a positive number"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path job = scratch() / (std::string(c.name) + ".toml");
+    write_text(job, c.job);
+    const fs::path out = scratch() / (std::string(c.name) + "_out");
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": " + c.expect);
+    // (The rules' own message for a derived depth still prints std::to_string's "%f": core/.)
+    if (std::string(c.name) != "depth_derived") {
+      EXPECT_EQ(r.err.find(".000000"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+    expect_no_leftovers(out);
+  }
+}
+
 TEST(Cli, RunReadsAStepPart) {
   // A 160 × 120 × 50 box from STEP, materials and rules by default (ABS in P20: l_m 11.44 mm,
   // W capped at 30 mm): the top and sides give the cavity, the bottom the core.
@@ -565,16 +877,7 @@ TEST(Cli, RunReadsAStepPart) {
 
 TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
   // A helix of radius 60 (curvature radius 60.17) bends within tolerance at min_clr 36.
-  std::string csv = "channel,point,x,y,z\n";
-  const double R = 60, c = 20 / (2 * M_PI), speed = std::hypot(R, c);
-  int k = 0;
-  for (double s = 0; s <= 3 * 2 * M_PI * speed; s += 1.0, ++k) {
-    const double t = s / speed;
-    char row[160];
-    std::snprintf(row, sizeof row, "h,%d,%.12g,%.12g,%.12g\n", k, R * std::cos(t), R * std::sin(t),
-                  c * t);
-    csv += row;
-  }
+  const std::string csv = helix_csv();
   const fs::path axes = scratch() / "helix_axes.csv";
   write_text(axes, csv);
   const fs::path out = scratch() / "bend_out";
@@ -648,4 +951,69 @@ TEST(Cli, AnOpenPartIsOffsetAsAShellWithAWarning) {
   EXPECT_EQ(report["part"]["closed"], false);
   EXPECT_EQ(report["offset"]["field"], "unsigned");
   EXPECT_GE(report["channels"].size(), 1u);
+}
+
+// One test per exit status of the contract: 0 all done and passed; 1 written, every file there,
+// and a check failed; 2 invalid input and nothing written, not even a staging folder; 3 an
+// internal failure.
+TEST(Cli, ExitStatus0WhenEveryCheckPasses) {
+  const fs::path out = scratch() / "exit0";
+  const Outcome r = run("spiral dome --pitch 20 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_FALSE(report["checks"].empty());
+  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  for (const char* f : {"axes.csv", "regions.csv", ".spiralcool-manifest"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+TEST(Cli, ExitStatus1ComesWithACompleteOutputDirectory) {
+  const fs::path axes = scratch() / "exit1_helix.csv";
+  write_text(axes, helix_csv());
+  const fs::path out = scratch() / "exit1";
+  const Outcome r = run("bend " + axes.string() + " --process rotary-draw --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.err;
+  // Every file bend writes, complete: the contract's tables with their headers, and the report.
+  std::set<std::string> files;
+  for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "report.json", "tube_h_lra.csv",
+                                          "tube_h_machine.csv", "tube_h_xyz.csv"}));
+  EXPECT_EQ(slurp(out / "tube_h_xyz.csv").rfind("point,x,y,z,clr\n", 0), 0u);
+  EXPECT_EQ(slurp(out / "tube_h_lra.csv").rfind("bend,l,r,a,clr\n", 0), 0u);
+  EXPECT_EQ(slurp(out / "tube_h_machine.csv").rfind("bend,y,b,c,clr\n", 0), 0u);
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  bool listed = false;
+  for (const auto& c : report["checks"])
+    listed = listed || (c["name"] == "tube_min_straight" && c["pass"] == false);
+  EXPECT_TRUE(listed) << report["checks"].dump();
+  EXPECT_NE(r.err.find("check tube_min_straight (channel h) failed"), std::string::npos) << r.err;
+  expect_no_leftovers(out);
+}
+
+TEST(Cli, ExitStatus2LeavesNothingWritten) {
+  // Found while reading the job, and found only once the tubes are bent (the staging folder
+  // exists by then): neither leaves an output or a staging folder.
+  const fs::path axes = scratch() / "exit2_helix.csv";
+  write_text(axes, helix_csv());
+  const fs::path bad = scratch() / "exit2_bad.toml", late = scratch() / "exit2_late.toml";
+  write_text(bad, "[tube]\nod = \"twelve\"\n");
+  write_text(late, "[bender]\nspringback_fixed = -200\n");
+  for (const fs::path& job : {bad, late}) {
+    const fs::path out = scratch() / ("exit2_" + job.stem().string());
+    const Outcome r =
+        run("bend " + axes.string() + " --job " + job.string() + " --out " + out.string());
+    expect_one_error_line(r, job.string() + ": ");
+    EXPECT_FALSE(fs::exists(out)) << job;
+    expect_no_leftovers(out);
+  }
+}
+
+TEST(Cli, ExitStatus3ForAnInternalFailure) {
+  // /proc takes no new folder, not even from root: the output directory cannot be created.
+  const Outcome r = run("spiral dome --pitch 20 --out /proc/spiralcool/out");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("error: /proc/spiralcool/out: cannot create", 0), 0u) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists("/proc/spiralcool"));
 }
