@@ -700,24 +700,22 @@ int direction(const Face& f, int a, int b) {
   return 0;
 }
 
-/// The shared validation/repair pipeline. `triangle_soup` forces the tolerance weld (STL); `prior`
-/// carries repairs already made by the reader (OpenMesh's own exact STL merge, dropped faces).
-MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& options,
-                     bool triangle_soup, MeshRepairs prior) {
-  MeshReadResult result;
-  MeshRepairs& rep = result.repairs;
-  rep = std::move(prior);
-  auto& pts = soup.points;
-  const int n = static_cast<int>(pts.size());
+// The steps of build(), in the order they run. Each fails with an InputError or returns what the
+// next step needs; repairs are counted (and their warnings written) into the MeshRepairs given.
 
-  // 1. Empty.
-  if (pts.empty()) fail(what, "the mesh has no vertices");
+/// Step 1: fails on a soup without vertices or faces, or with a non-finite or absurd coordinate.
+void check_not_empty(const Soup& soup, const std::string& what) {
+  const int n = static_cast<int>(soup.points.size());
+  if (soup.points.empty()) fail(what, "the mesh has no vertices");
   if (soup.polygons.empty()) fail(what, "the mesh has " + plural(n, "vertex") + " but no faces");
-  for (int v = 0; v < n; ++v) check_point(what, "vertex " + std::to_string(v), pts[v]);
+  for (int v = 0; v < n; ++v) check_point(what, "vertex " + std::to_string(v), soup.points[v]);
+}
 
-  // 2. Indices and corner counts.
-  for (size_t f = 0; f < soup.polygons.size(); ++f) {
-    const auto& poly = soup.polygons[f];
+/// Step 2: fails on a polygon with fewer than 3 corners or a corner outside the n vertices.
+void check_polygon_indices(const std::vector<std::vector<int>>& polygons, int n,
+                           const std::string& what) {
+  for (size_t f = 0; f < polygons.size(); ++f) {
+    const auto& poly = polygons[f];
     if (poly.size() < 3)
       fail(what, "face " + std::to_string(f) + " has " + plural(poly.size(), "vertex") +
                      " (at least 3 needed)");
@@ -727,83 +725,131 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
                        ", but there are " + plural(n, "vertex") + " (allowed 0.." +
                        std::to_string(n - 1) + ")");
   }
+}
 
-  // 3. Fan triangulation.
+/// Step 3: the polygons fan-triangulated from their first corner; counts the polygons split.
+std::vector<Face> fan_triangles(const std::vector<std::vector<int>>& polygons, MeshRepairs& rep) {
   std::vector<Face> tris;
-  tris.reserve(soup.polygons.size());
-  for (const auto& poly : soup.polygons) {
+  tris.reserve(polygons.size());
+  for (const auto& poly : polygons) {
     if (poly.size() > 3) ++rep.triangulated_polygons;
     for (size_t k = 1; k + 1 < poly.size(); ++k) tris.push_back({poly[0], poly[k], poly[k + 1]});
   }
   if (rep.triangulated_polygons > 0)
     rep.warnings.push_back("fan-triangulated " + plural(rep.triangulated_polygons, "polygon") +
                            " with more than 3 vertices");
+  return tris;
+}
 
+/// Axis-aligned bounding box: its low corner and its diagonal (the model size, in mm).
+struct Bounds {
+  Vec3 lo = Vec3::Zero();
+  double diag_mm = 0;
+};
+
+/// The bounding box of (non-empty) points; the weld grid starts at its low corner.
+Bounds bounding_box(const std::vector<Vec3>& pts) {
   Vec3 lo = pts[0], hi = pts[0];
   for (const auto& p : pts) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const double diag_mm = (hi - lo).norm();
+  return {lo, (hi - lo).norm()};
+}
 
-  // 4. Welding. Exact duplicates always; a tolerance weld only for triangle soups (STL, or a soup
-  // in which no vertex is shared by two polygons), because in an indexed mesh the connectivity is
-  // the author's: two close but distinct vertices may be the two sides of a deliberate slit.
-  std::vector<int> remap(n);
-  int welded_here = 0;
-  {
-    std::unordered_map<std::array<uint64_t, 3>, int, Vec3Hash> first;
-    first.reserve(pts.size());
-    for (int v = 0; v < n; ++v) {
-      auto [it, inserted] = first.emplace(exact_key(pts[v]), v);
-      remap[v] = it->second;
-      if (!inserted) ++welded_here;
+/// Welding's outcome: remap[v] = the vertex v merged into (v itself if kept); `welded` = merges.
+struct Weld {
+  std::vector<int> remap;
+  int welded = 0;
+};
+
+/// Step 4a: maps every vertex to the first vertex at the same coordinates (-0 equal to +0).
+Weld exact_weld(const std::vector<Vec3>& pts) {
+  const int n = static_cast<int>(pts.size());
+  Weld weld;
+  weld.remap.resize(n);
+  std::unordered_map<std::array<uint64_t, 3>, int, Vec3Hash> first;
+  first.reserve(pts.size());
+  for (int v = 0; v < n; ++v) {
+    auto [it, inserted] = first.emplace(exact_key(pts[v]), v);
+    weld.remap[v] = it->second;
+    if (!inserted) ++weld.welded;
+  }
+  return weld;
+}
+
+/// True for a triangle soup: an STL file, or polygons of which no two share a vertex.
+bool is_soup(const std::vector<std::vector<int>>& polygons, int n, bool triangle_soup) {
+  if (triangle_soup) return true;
+  if (polygons.size() <= 1) return false;
+  std::vector<int> uses(n, 0);
+  for (const auto& poly : polygons)
+    for (int i : poly) ++uses[i];
+  return std::all_of(uses.begin(), uses.end(), [](int u) { return u <= 1; });
+}
+
+/// Step 4b: merges each vertex the exact weld kept into the lowest-index such vertex within tol_mm.
+void tolerance_weld(const std::vector<Vec3>& pts, const Vec3& lo, double tol_mm, Weld& weld) {
+  const int n = static_cast<int>(pts.size());
+  auto& remap = weld.remap;
+  // Hash grid with cell = tolerance: a vertex within tolerance lies in one of the 27 cells
+  // around. Vertices are visited in index order and only survivors are inserted, so the lowest
+  // index wins.
+  CellGrid grid(tol_mm, lo);
+  for (int v = 0; v < n; ++v) {
+    if (remap[v] != v) continue;  // already an exact duplicate
+    int found = -1;
+    // The first cell (in the grid's fixed order) that holds a vertex within tolerance decides.
+    grid.visit_near(pts[v], [&](const std::vector<size_t>& cell) {
+      for (size_t w : cell)
+        if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || static_cast<int>(w) < found))
+          found = static_cast<int>(w);
+      return found >= 0;
+    });
+    if (found >= 0) {
+      remap[v] = found;
+      ++weld.welded;
+    } else {
+      grid.insert(pts[v], static_cast<size_t>(v));
     }
   }
-  bool soup_like = triangle_soup;
-  if (!soup_like && soup.polygons.size() > 1) {
-    std::vector<int> uses(n, 0);
-    for (const auto& poly : soup.polygons)
-      for (int i : poly) ++uses[i];
-    soup_like = std::all_of(uses.begin(), uses.end(), [](int u) { return u <= 1; });
-  }
-  const double tol_mm = options.weld_tolerance_rel * diag_mm;
+  for (int v = 0; v < n; ++v) remap[v] = remap[remap[v]];
+}
+
+/// Step 4: the weld of the soup's vertices (exact, plus tolerance for soups); counts the merges.
+Weld weld_vertices(const Soup& soup, const Bounds& box, const MeshReadOptions& options,
+                   bool triangle_soup, MeshRepairs& rep) {
+  // Exact duplicates always; a tolerance weld only for triangle soups (STL, or a soup in which no
+  // vertex is shared by two polygons), because in an indexed mesh the connectivity is the author's:
+  // two close but distinct vertices may be the two sides of a deliberate slit.
+  Weld weld = exact_weld(soup.points);
+  const int n = static_cast<int>(soup.points.size());
+  const bool soup_like = is_soup(soup.polygons, n, triangle_soup);
+  const double tol_mm = options.weld_tolerance_rel * box.diag_mm;
   if (soup_like && tol_mm > 0) {
     rep.weld_tolerance_mm = tol_mm;
-    // Hash grid with cell = tolerance: a vertex within tolerance lies in one of the 27 cells
-    // around. Vertices are visited in index order and only survivors are inserted, so the lowest
-    // index wins.
-    CellGrid grid(tol_mm, lo);
-    for (int v = 0; v < n; ++v) {
-      if (remap[v] != v) continue;  // already an exact duplicate
-      int found = -1;
-      // The first cell (in the grid's fixed order) that holds a vertex within tolerance decides.
-      grid.visit_near(pts[v], [&](const std::vector<size_t>& cell) {
-        for (size_t w : cell)
-          if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || static_cast<int>(w) < found))
-            found = static_cast<int>(w);
-        return found >= 0;
-      });
-      if (found >= 0) {
-        remap[v] = found;
-        ++welded_here;
-      } else {
-        grid.insert(pts[v], static_cast<size_t>(v));
-      }
-    }
-    for (int v = 0; v < n; ++v) remap[v] = remap[remap[v]];
+    tolerance_weld(soup.points, box.lo, tol_mm, weld);
   }
-  rep.welded_vertices += welded_here;
+  rep.welded_vertices += weld.welded;
   if (rep.welded_vertices > 0)
     rep.warnings.push_back("merged " + plural(rep.welded_vertices, "duplicate vertex") +
                            (rep.weld_tolerance_mm > 0
                                 ? " (exact, or within " + num(rep.weld_tolerance_mm) +
                                       " mm = " + num(options.weld_tolerance_rel) + " × model size)"
                                 : " (exact duplicates)"));
-  for (auto& t : tris)
-    for (int& i : t) i = remap[i];
+  return weld;
+}
 
-  // 5. Degenerate and duplicate faces, then unused vertices.
+/// Replaces every corner index i of the faces by index[i].
+void renumber_corners(std::vector<Face>& faces, const std::vector<int>& index) {
+  for (auto& t : faces)
+    for (int& i : t) i = index[i];
+}
+
+/// Step 5a: the triangles minus zero-area and duplicate ones (counted), in order; fails if none.
+std::vector<Face> nondegenerate_unique_faces(const std::vector<Face>& tris,
+                                             const std::vector<Vec3>& pts, double diag_mm,
+                                             MeshRepairs& rep, const std::string& what) {
   const double min_area2 =
       1e-12 * diag_mm * diag_mm;  // area threshold (mm²), relative to model size
   std::vector<Face> kept;
@@ -834,140 +880,223 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
   if (rep.dropped_duplicate_faces > 0)
     rep.warnings.push_back("dropped " + plural(rep.dropped_duplicate_faces, "duplicate face"));
   if (kept.empty()) fail(what, "no face is left after dropping zero-area and duplicate faces");
+  return kept;
+}
 
+/// The mesh's vertices: points[i] is vertex i, source[i] its index in the input's vertex list.
+struct Vertices {
+  std::vector<Vec3> points;
+  std::vector<int> source;
+};
+
+/// How error messages name vertex v: its input index and its coordinates.
+std::string vertex_name(const Vertices& vs, int v) {
+  return "vertex " + std::to_string(vs.source[v]) + " " + point_str(vs.points[v]);
+}
+
+/// Step 5b: the vertices some face uses, in input order, with the faces renumbered to them.
+Vertices used_vertices(std::vector<Face>& faces, const std::vector<Vec3>& pts, int welded,
+                       MeshRepairs& rep) {
   // Unused vertices (welded-away duplicates, isolated points) are removed because an isolated
   // vertex has no boundary distance and makes the later linear systems singular. Survivors keep
   // their relative order, so a file without such vertices keeps its indices exactly.
+  const int n = static_cast<int>(pts.size());
   std::vector<int> new_index(n, -1);
-  for (const auto& t : kept)
+  for (const auto& t : faces)
     for (int i : t) new_index[i] = 0;
-  std::vector<Vec3> points;
+  Vertices vs;
   for (int v = 0; v < n; ++v)
     if (new_index[v] == 0) {
-      new_index[v] = static_cast<int>(points.size());
-      points.push_back(pts[v]);
-      result.source_vertex.push_back(v);
+      new_index[v] = static_cast<int>(vs.points.size());
+      vs.points.push_back(pts[v]);
+      vs.source.push_back(v);
     }
-  const int unused = n - static_cast<int>(points.size()) - welded_here;
+  const int unused = n - static_cast<int>(vs.points.size()) - welded;
   rep.dropped_unused_vertices = std::max(0, unused);
   if (rep.dropped_unused_vertices > 0)
     rep.warnings.push_back("dropped " + plural(rep.dropped_unused_vertices, "unused vertex") +
                            " (the others keep their order)");
-  for (auto& t : kept)
-    for (int& i : t) i = new_index[i];
-  const auto& src = result.source_vertex;
-  auto vname = [&](int v) {
-    return "vertex " + std::to_string(src[v]) + " " + point_str(points[v]);
-  };
+  renumber_corners(faces, new_index);
+  return vs;
+}
 
-  // 6. Manifoldness: edges with more than two faces, then vertices where separate fans meet.
-  std::unordered_map<uint64_t, std::vector<int>> edge_faces;
-  edge_faces.reserve(kept.size() * 2);
-  for (size_t f = 0; f < kept.size(); ++f)
+/// edge_key(a, b) → the faces with a and b as consecutive corners, in face order.
+using EdgeFaces = std::unordered_map<uint64_t, std::vector<int>>;
+
+/// The faces on each edge.
+EdgeFaces edge_faces_of(const std::vector<Face>& faces) {
+  EdgeFaces edge_faces;
+  edge_faces.reserve(faces.size() * 2);
+  for (size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      edge_faces[edge_key(kept[f][k], kept[f][(k + 1) % 3])].push_back(int(f));
-  for (size_t f = 0; f < kept.size(); ++f)
+      edge_faces[edge_key(faces[f][k], faces[f][(k + 1) % 3])].push_back(int(f));
+  return edge_faces;
+}
+
+/// Step 6a: fails on the first edge (in face order) that more than two faces share.
+void check_manifold_edges(const std::vector<Face>& faces, const EdgeFaces& edge_faces,
+                          const Vertices& vs, const std::string& what) {
+  for (size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const int a = kept[f][k], b = kept[f][(k + 1) % 3];
-      const auto& fs = edge_faces[edge_key(a, b)];
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      const auto& fs = edge_faces.at(edge_key(a, b));
       if (fs.size() > 2)
-        fail(what, "non-manifold edge between " + vname(a) + " and " + vname(b) + ": shared by " +
-                       std::to_string(fs.size()) + " faces (allowed: at most 2)");
+        fail(what, "non-manifold edge between " + vertex_name(vs, a) + " and " +
+                       vertex_name(vs, b) + ": shared by " + std::to_string(fs.size()) +
+                       " faces (allowed: at most 2)");
     }
-  auto corner = [&](int f, int v) {
-    for (int k = 0; k < 3; ++k)
-      if (kept[f][k] == v) return 3 * f + k;
-    return -1;
-  };
-  UnionFind fans(3 * kept.size());
+}
+
+/// Index 3f + k of the corner of face f at vertex v (-1 when f does not contain v).
+int corner_index(const std::vector<Face>& faces, int f, int v) {
+  for (int k = 0; k < 3; ++k)
+    if (faces[f][k] == v) return 3 * f + k;
+  return -1;
+}
+
+/// Step 6b: fails on the first vertex (in corner order) where two fans of faces meet.
+void check_manifold_vertices(const std::vector<Face>& faces, const EdgeFaces& edge_faces,
+                             const Vertices& vs, const std::string& what) {
+  // Corners united across every edge with two faces form the fans; a manifold vertex has one.
+  UnionFind fans(3 * faces.size());
   for (const auto& [key, fs] : edge_faces) {
     if (fs.size() != 2) continue;
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    fans.unite(corner(fs[0], a), corner(fs[1], a));
-    fans.unite(corner(fs[0], b), corner(fs[1], b));
+    fans.unite(corner_index(faces, fs[0], a), corner_index(faces, fs[1], a));
+    fans.unite(corner_index(faces, fs[0], b), corner_index(faces, fs[1], b));
   }
-  {
-    std::vector<int> fan_of(points.size(), -1);
-    for (size_t c = 0; c < 3 * kept.size(); ++c) {
-      const int v = kept[c / 3][c % 3];
-      const int root = fans.find(static_cast<int>(c));
-      if (fan_of[v] < 0)
-        fan_of[v] = root;
-      else if (fan_of[v] != root)
-        fail(what, "non-manifold vertex: two fans of faces meet at " + vname(v) +
-                       " (allowed: one disk or half-disk of faces per vertex)");
-    }
+  std::vector<int> fan_of(vs.points.size(), -1);
+  for (size_t c = 0; c < 3 * faces.size(); ++c) {
+    const int v = faces[c / 3][c % 3];
+    const int root = fans.find(static_cast<int>(c));
+    if (fan_of[v] < 0)
+      fan_of[v] = root;
+    else if (fan_of[v] != root)
+      fail(what, "non-manifold vertex: two fans of faces meet at " + vertex_name(vs, v) +
+                     " (allowed: one disk or half-disk of faces per vertex)");
   }
+}
 
-  // 7. Orientation by propagation over shared edges, per connected component.
-  std::vector<int> flip(kept.size(), -1);  // -1 unvisited, 0 keep, 1 flip
+/// A connected component: its faces in visiting order; closed when no edge has a single face.
+struct Component {
+  std::vector<int> faces;
+  bool closed = true;
+};
+
+/// Step 7a: the component of `seed`, with flip[f] (0 keep, 1 flip) consistent across its edges.
+Component propagate_orientation(size_t seed, const std::vector<Face>& faces,
+                                const EdgeFaces& edge_faces, std::vector<int>& flip,
+                                const Vertices& vs, const std::string& what) {
+  Component comp{{static_cast<int>(seed)}, true};
+  flip[seed] = 0;
+  for (size_t q = 0; q < comp.faces.size(); ++q) {
+    const int f = comp.faces[q];
+    for (int k = 0; k < 3; ++k) {
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      const auto& fs = edge_faces.at(edge_key(a, b));
+      if (fs.size() < 2) {
+        comp.closed = false;
+        continue;
+      }
+      const int g = fs[0] == f ? fs[1] : fs[0];
+      const int dir_f = direction(faces[f], a, b) * (flip[f] ? -1 : 1);
+      const int dir_g_raw = direction(faces[g], a, b);
+      // Consistent neighbours run the shared edge in opposite directions.
+      const int want = dir_g_raw == -dir_f ? 0 : 1;
+      if (flip[g] < 0) {
+        flip[g] = want;
+        comp.faces.push_back(g);
+      } else if (flip[g] != want) {
+        fail(what, "non-orientable surface (like a Möbius strip): the component containing face " +
+                       std::to_string(seed) + " cannot be oriented consistently across the edge " +
+                       vertex_name(vs, a) + " - " + vertex_name(vs, b));
+      }
+    }
+  }
+  return comp;
+}
+
+/// Step 7b: whether the whole component must be reversed after propagation (closed: outward).
+bool reverse_component(const Component& comp, const std::vector<int>& flip,
+                       const std::vector<Face>& faces, const std::vector<Vec3>& points) {
+  if (comp.closed) {
+    // Outward: positive signed volume (divergence theorem over the closed component).
+    double volume6 = 0;
+    for (int f : comp.faces) {
+      const Face& t = faces[f];
+      const double s = points[t[0]].dot(points[t[1]].cross(points[t[2]]));
+      volume6 += flip[f] ? -s : s;
+    }
+    return volume6 < 0;
+  }
+  // An open surface has no outside; keep the orientation most of its faces already have.
+  int flips = 0;
+  for (int f : comp.faces) flips += flip[f];
+  return 2 * flips > static_cast<int>(comp.faces.size());
+}
+
+/// Step 7c: reverses the component's faces that need it; returns how many were reversed.
+int apply_flips(const Component& comp, bool reverse_all, std::vector<int>& flip,
+                std::vector<Face>& faces) {
+  int flipped = 0;
+  for (int f : comp.faces) {
+    if (reverse_all) flip[f] = 1 - flip[f];
+    if (flip[f]) {
+      std::swap(faces[f][1], faces[f][2]);
+      ++flipped;
+    }
+  }
+  return flipped;
+}
+
+/// Step 7: orients the faces consistently by propagation, per component; counts the flips.
+void orient_consistently(std::vector<Face>& faces, const EdgeFaces& edge_faces, const Vertices& vs,
+                         const std::string& what, MeshRepairs& rep) {
+  std::vector<int> flip(faces.size(), -1);  // -1 unvisited, 0 keep, 1 flip
   int flipped_total = 0;
-  for (size_t seed = 0; seed < kept.size(); ++seed) {
+  for (size_t seed = 0; seed < faces.size(); ++seed) {
     if (flip[seed] >= 0) continue;
-    std::vector<int> comp{static_cast<int>(seed)};
-    flip[seed] = 0;
-    bool closed = true;
-    for (size_t q = 0; q < comp.size(); ++q) {
-      const int f = comp[q];
-      for (int k = 0; k < 3; ++k) {
-        const int a = kept[f][k], b = kept[f][(k + 1) % 3];
-        const auto& fs = edge_faces[edge_key(a, b)];
-        if (fs.size() < 2) {
-          closed = false;
-          continue;
-        }
-        const int g = fs[0] == f ? fs[1] : fs[0];
-        const int dir_f = direction(kept[f], a, b) * (flip[f] ? -1 : 1);
-        const int dir_g_raw = direction(kept[g], a, b);
-        // Consistent neighbours run the shared edge in opposite directions.
-        const int want = dir_g_raw == -dir_f ? 0 : 1;
-        if (flip[g] < 0) {
-          flip[g] = want;
-          comp.push_back(g);
-        } else if (flip[g] != want) {
-          fail(what,
-               "non-orientable surface (like a Möbius strip): the component containing face " +
-                   std::to_string(seed) + " cannot be oriented consistently across the edge " +
-                   vname(a) + " - " + vname(b));
-        }
-      }
-    }
-    int flips = 0;
-    for (int f : comp) flips += flip[f];
-    bool reverse_all = false;
-    if (closed) {
-      // Outward: positive signed volume (divergence theorem over the closed component).
-      double volume6 = 0;
-      for (int f : comp) {
-        const Face& t = kept[f];
-        const double s = points[t[0]].dot(points[t[1]].cross(points[t[2]]));
-        volume6 += flip[f] ? -s : s;
-      }
-      reverse_all = volume6 < 0;
-    } else {
-      // An open surface has no outside; keep the orientation most of its faces already have.
-      reverse_all = 2 * flips > static_cast<int>(comp.size());
-    }
-    for (int f : comp) {
-      if (reverse_all) flip[f] = 1 - flip[f];
-      if (flip[f]) {
-        std::swap(kept[f][1], kept[f][2]);
-        ++flipped_total;
-      }
-    }
+    const Component comp = propagate_orientation(seed, faces, edge_faces, flip, vs, what);
+    const bool reverse_all = reverse_component(comp, flip, faces, vs.points);
+    flipped_total += apply_flips(comp, reverse_all, flip, faces);
   }
   rep.flipped_faces = flipped_total;
   if (flipped_total > 0)
     rep.warnings.push_back("flipped " + plural(flipped_total, "face") +
                            " to a consistent orientation (outward for closed parts)");
+}
 
-  // 8. Half-edge mesh.
-  result.mesh = make_mesh(points, kept, what);
-
-  // 9. Working surfaces need a boundary.
-  if (options.require_open_surface && boundary_loop_count(result.mesh) == 0)
+/// Step 9: fails when a working surface is required and the mesh has no boundary loop.
+void check_open_surface(const Mesh& mesh, const MeshReadOptions& options, const std::string& what) {
+  if (options.require_open_surface && boundary_loop_count(mesh) == 0)
     fail(what,
          "the surface is closed (no boundary loop); bdm and spiral need an open working surface");
+}
+
+/// The shared validation/repair pipeline. `triangle_soup` forces the tolerance weld (STL); `prior`
+/// carries repairs already made by the reader (OpenMesh's own exact STL merge, dropped faces).
+MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& options,
+                     bool triangle_soup, MeshRepairs prior) {
+  MeshReadResult result;
+  MeshRepairs& rep = result.repairs;
+  rep = std::move(prior);
+  const auto& pts = soup.points;
+
+  check_not_empty(soup, what);
+  check_polygon_indices(soup.polygons, static_cast<int>(pts.size()), what);
+  std::vector<Face> tris = fan_triangles(soup.polygons, rep);
+  const Bounds box = bounding_box(pts);
+  const Weld weld = weld_vertices(soup, box, options, triangle_soup, rep);
+  renumber_corners(tris, weld.remap);
+  std::vector<Face> faces = nondegenerate_unique_faces(tris, pts, box.diag_mm, rep, what);
+  Vertices vs = used_vertices(faces, pts, weld.welded, rep);
+  const EdgeFaces edge_faces = edge_faces_of(faces);
+  check_manifold_edges(faces, edge_faces, vs, what);
+  check_manifold_vertices(faces, edge_faces, vs, what);
+  orient_consistently(faces, edge_faces, vs, what, rep);
+  result.mesh = make_mesh(vs.points, faces, what);
+  check_open_surface(result.mesh, options, what);
+  result.source_vertex = std::move(vs.source);
   return result;
 }
 
