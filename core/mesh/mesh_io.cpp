@@ -5,6 +5,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -497,32 +498,61 @@ uint64_t read_uint(const unsigned char* p, int size, bool big_endian) {
   return v;
 }
 
-void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info) {
+/// A PLY header: its lines with their numbers, the body's offset, the format and the elements.
+struct PlyHeader {
+  std::vector<std::pair<size_t, std::string>> lines;  // (line number, text), up to end_header
+  size_t body = std::string::npos;                    // offset of the first byte after end_header
+  std::string format;
+  std::vector<PlyElement> elements;
+};
+
+/// The header lines up to "end_header" and the body's offset; fails without "ply" or end_header.
+void read_ply_header_lines(const std::string& what, const std::string& bytes, PlyHeader& h) {
   // Header lines end with LF or CRLF; find "end_header" as a whole line.
-  size_t pos = 0, body = std::string::npos;
-  std::vector<std::pair<size_t, std::string>> header;
+  size_t pos = 0;
   size_t line_no = 0;
   while (pos < bytes.size()) {
     size_t end = bytes.find('\n', pos);
     if (end == std::string::npos) break;
     std::string line = bytes.substr(pos, end - pos);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    header.emplace_back(++line_no, line);
+    h.lines.emplace_back(++line_no, line);
     pos = end + 1;
     if (line == "end_header") {
-      body = pos;
+      h.body = pos;
       break;
     }
-    if (header.size() > 100000) break;
+    if (h.lines.size() > 100000) break;
   }
-  if (header.empty() || header[0].second != "ply")
+  if (h.lines.empty() || h.lines[0].second != "ply")
     fail(what, "not a PLY file (the first line must be 'ply')");
-  if (body == std::string::npos) fail(what, "PLY header has no 'end_header' line");
-  std::string format;
-  std::vector<PlyElement> elements;
-  for (size_t i = 1; i < header.size(); ++i) {
-    const auto t = tokens(header[i].second);
-    const std::string where = "line " + std::to_string(header[i].first);
+  if (h.body == std::string::npos) fail(what, "PLY header has no 'end_header' line");
+}
+
+/// The property a "property" line declares (tokens t); fails on an unknown type.
+PlyProperty ply_property(const std::string& what, const std::string& where,
+                         const std::vector<std::string>& t) {
+  PlyProperty p;
+  if (t[1] == "list") {
+    p.is_list = true;
+    p.count_size = ply_type_size(t[2]);
+    p.size = ply_type_size(t[3]);
+    p.name = t[4];
+    if (p.count_size == 0 || p.size == 0)
+      fail(what, where + ": unknown list types '" + t[2] + " " + t[3] + "'");
+  } else {
+    p.size = ply_type_size(t[1]);
+    p.name = t[2];
+    if (p.size == 0) fail(what, where + ": unknown property type '" + t[1] + "'");
+  }
+  return p;
+}
+
+/// The format and elements the header lines declare; fails on any malformed structural line.
+void parse_ply_header(const std::string& what, PlyHeader& h) {
+  for (size_t i = 1; i < h.lines.size(); ++i) {
+    const auto t = tokens(h.lines[i].second);
+    const std::string where = "line " + std::to_string(h.lines[i].first);
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info" || t[0] == "end_header") continue;
     // OpenMesh's header parser loops forever on some unexpected tokens (found by fuzzing), so every
     // structural line must have exactly the shape the PLY spec gives it.
@@ -532,38 +562,29 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
                      std::to_string(want) + ")");
     if (t[0] == "format") {
       if (t[2] != "1.0") fail(what, where + ": PLY version '" + t[2] + "' (allowed: 1.0)");
-      format = t[1];
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        fail(what, where + ": PLY format '" + format +
+      h.format = t[1];
+      if (h.format != "ascii" && h.format != "binary_little_endian" &&
+          h.format != "binary_big_endian")
+        fail(what, where + ": PLY format '" + h.format +
                        "' (allowed: ascii, binary_little_endian, binary_big_endian)");
     } else if (t[0] == "element") {
       long long n = -1;
       if (!parse_int(t[2], n) || n < 0)
         fail(what, where + ": element line needs a name and a non-negative count");
-      elements.push_back({t[1], n, {}});
+      h.elements.push_back({t[1], n, {}});
     } else if (t[0] == "property") {
-      if (elements.empty()) fail(what, where + ": property before any element");
-      PlyProperty p;
-      if (t[1] == "list") {
-        p.is_list = true;
-        p.count_size = ply_type_size(t[2]);
-        p.size = ply_type_size(t[3]);
-        p.name = t[4];
-        if (p.count_size == 0 || p.size == 0)
-          fail(what, where + ": unknown list types '" + t[2] + " " + t[3] + "'");
-      } else {
-        p.size = ply_type_size(t[1]);
-        p.name = t[2];
-        if (p.size == 0) fail(what, where + ": unknown property type '" + t[1] + "'");
-      }
-      elements.back().props.push_back(p);
+      if (h.elements.empty()) fail(what, where + ": property before any element");
+      h.elements.back().props.push_back(ply_property(what, where, t));
     } else {
       fail(what, where + ": unknown header keyword '" + t[0] + "'");
     }
   }
-  if (format.empty()) fail(what, "PLY header has no format line");
-  const bool ascii = format == "ascii";
-  const long double remaining = static_cast<long double>(bytes.size() - body);
+  if (h.format.empty()) fail(what, "PLY header has no format line");
+}
+
+/// Fails when the declared records cannot fit in the `remaining` bytes after the header.
+void check_ply_counts_fit(const std::string& what, const std::vector<PlyElement>& elements,
+                          bool ascii, long double remaining) {
   // Minimum bytes per record: binary the scalar sizes plus list counts (plus 3 indices for faces,
   // which need them to be faces at all); ASCII at least one digit and one separator per value.
   long double needed = 0;
@@ -582,57 +603,71 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
                      " records (at least " + std::to_string(rec) + " bytes each), but only " +
                      plural(static_cast<long long>(remaining), "byte") + " follow the header");
   }
+}
+
+/// The count of the (last) "face" element; 0 without one.
+long long ply_face_count(const std::vector<PlyElement>& elements) {
   long long faces = 0;
   for (const auto& e : elements)
     if (e.name == "face") faces = e.count;
-  info.faces_in_file = faces;
+  return faces;
+}
 
-  if (!ascii) {
-    const bool big = format == "binary_big_endian";
-    const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
-    size_t at = body;
-    for (const auto& e : elements)
-      for (long long r = 0; r < e.count; ++r)
-        for (const auto& p : e.props) {
-          if (!p.is_list) {
-            at += p.size;
-          } else {
-            if (at + p.count_size > bytes.size()) break;
-            const uint64_t n = read_uint(u + at, p.count_size, big);
-            at += p.count_size;
-            if (n > (bytes.size() - std::min(at, bytes.size())) / p.size)
-              fail(what,
-                   e.name + " " + std::to_string(r) + ": list '" + p.name + "' says " +
-                       std::to_string(n) + " items, but only " +
-                       plural(static_cast<long long>(bytes.size() - std::min(at, bytes.size())),
-                              "byte") +
-                       " remain");
-            at += n * p.size;
-          }
-          if (at > bytes.size())
-            fail(what, e.name + " " + std::to_string(r) + " runs past the end of the file");
+/// Walks a binary body record by record; fails on a list or record running past the end.
+void check_ply_binary_body(const std::string& what, const std::string& bytes, const PlyHeader& h) {
+  const bool big = h.format == "binary_big_endian";
+  const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
+  size_t at = h.body;
+  for (const auto& e : h.elements)
+    for (long long r = 0; r < e.count; ++r)
+      for (const auto& p : e.props) {
+        if (!p.is_list) {
+          at += p.size;
+        } else {
+          if (at + p.count_size > bytes.size()) break;
+          const uint64_t n = read_uint(u + at, p.count_size, big);
+          at += p.count_size;
+          if (n > (bytes.size() - std::min(at, bytes.size())) / p.size)
+            fail(what, e.name + " " + std::to_string(r) + ": list '" + p.name + "' says " +
+                           std::to_string(n) + " items, but only " +
+                           plural(static_cast<long long>(bytes.size() - std::min(at, bytes.size())),
+                                  "byte") +
+                           " remain");
+          at += n * p.size;
         }
-    return;
+        if (at > bytes.size())
+          fail(what, e.name + " " + std::to_string(r) + " runs past the end of the file");
+      }
+}
+
+/// Columns of x, y and z among an element's properties before its first list (-1: not there).
+std::array<int, 3> ply_xyz_columns(const PlyElement& e) {
+  std::array<int, 3> ix = {-1, -1, -1};
+  for (size_t k = 0; k < e.props.size(); ++k) {
+    if (e.props[k].is_list) break;  // positions after a list are not fixed; rely on the reader
+    for (int c = 0; c < 3; ++c)
+      if (e.props[k].name == std::string(1, static_cast<char>('x' + c)))
+        ix[c] = static_cast<int>(k);
   }
-  // ASCII body: one record per line. Check the vertex coordinates ourselves, since istream turns
-  // "nan" into a silent failure that leaves zeros behind.
-  const auto lines = split_lines(bytes.substr(body));
+  return ix;
+}
+
+/// The exact vertex coordinates of an ASCII body (one record per line), into info.exact_points.
+void scan_ply_ascii_vertices(const std::string& what, const std::string& bytes, const PlyHeader& h,
+                             ScanInfo& info) {
+  // Check the vertex coordinates ourselves, since istream turns "nan" into a silent failure that
+  // leaves zeros behind.
+  const auto lines = split_lines(bytes.substr(h.body));
   size_t li = 0;
-  for (const auto& e : elements) {
+  for (const auto& e : h.elements) {
     if (e.name != "vertex") {
       li += e.count;
       continue;
     }
-    int ix[3] = {-1, -1, -1};
-    for (size_t k = 0; k < e.props.size(); ++k) {
-      if (e.props[k].is_list) break;  // positions after a list are not fixed; rely on the reader
-      for (int c = 0; c < 3; ++c)
-        if (e.props[k].name == std::string(1, static_cast<char>('x' + c)))
-          ix[c] = static_cast<int>(k);
-    }
+    const std::array<int, 3> ix = ply_xyz_columns(e);
     for (long long v = 0; v < e.count; ++v, ++li) {
       const std::string where =
-          "line " + std::to_string(header.size() + li + 1) + ": vertex " + std::to_string(v);
+          "line " + std::to_string(h.lines.size() + li + 1) + ": vertex " + std::to_string(v);
       if (li >= lines.size())
         fail(what,
              "header says " + plural(e.count, "vertex") + ", file holds " + std::to_string(v));
@@ -648,6 +683,20 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
       if (ix[0] >= 0 && ix[1] >= 0 && ix[2] >= 0) info.exact_points.push_back(p);
     }
   }
+}
+
+/// Checks a PLY file's header and body before OpenMesh reads it; records what the validation needs.
+void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info) {
+  PlyHeader h;
+  read_ply_header_lines(what, bytes, h);
+  parse_ply_header(what, h);
+  const bool ascii = h.format == "ascii";
+  check_ply_counts_fit(what, h.elements, ascii, static_cast<long double>(bytes.size() - h.body));
+  info.faces_in_file = ply_face_count(h.elements);
+  if (ascii)
+    scan_ply_ascii_vertices(what, bytes, h, info);
+  else
+    check_ply_binary_body(what, bytes, h);
 }
 
 // ---------------------------------------------------------------------------------------------
