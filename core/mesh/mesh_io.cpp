@@ -302,45 +302,64 @@ ScanInfo scan_obj(const std::string& what, const std::string& text) {
 // header says. So we validate the structure here and hand it a canonical text (keyword, counts, one
 // record per line, no comments).
 
-std::string scan_off(const std::string& what, const std::string& text, ScanInfo& info) {
+/// (line number, tokens) of each non-blank line of a text.
+using TextRecords = std::vector<std::pair<size_t, std::vector<std::string>>>;
+
+/// The records of a text, its comments stripped.
+TextRecords text_records(const std::string& text) {
   const auto lines = split_lines(text);
-  std::vector<std::pair<size_t, std::vector<std::string>>> records;  // (line number, tokens)
+  TextRecords records;
   for (size_t li = 0; li < lines.size(); ++li) {
     auto t = tokens(strip_comment(lines[li]));
     if (!t.empty()) records.emplace_back(li + 1, std::move(t));
   }
-  if (records.empty()) fail(what, "no OFF header (the file holds only comments or blank lines)");
-  std::vector<std::string> head = records[0].second;
-  const std::string keyword = head[0];
-  const size_t off_pos = keyword.rfind("OFF");
-  if (off_pos == std::string::npos || off_pos + 3 != keyword.size() ||
-      keyword.find_first_not_of("STCN") < off_pos)
-    fail(what, "line " + std::to_string(records[0].first) + ": header keyword is '" + keyword +
-                   "' (allowed: OFF, COFF, NOFF, CNOFF, STOFF, ...)");
+  return records;
+}
+
+/// An OFF header: its keyword, its counts, and the index of the first vertex record.
+struct OffHeader {
+  std::string keyword;
+  long long nv = -1, nf = -1, ne = 0;
   size_t next = 1;
+};
+
+/// The OFF header of the records; fails on a bad keyword or counts, or fewer records than counted.
+OffHeader off_header(const std::string& what, const TextRecords& records) {
+  if (records.empty()) fail(what, "no OFF header (the file holds only comments or blank lines)");
+  OffHeader h;
+  const std::vector<std::string>& head = records[0].second;
+  h.keyword = head[0];
+  const size_t off_pos = h.keyword.rfind("OFF");
+  if (off_pos == std::string::npos || off_pos + 3 != h.keyword.size() ||
+      h.keyword.find_first_not_of("STCN") < off_pos)
+    fail(what, "line " + std::to_string(records[0].first) + ": header keyword is '" + h.keyword +
+                   "' (allowed: OFF, COFF, NOFF, CNOFF, STOFF, ...)");
   std::vector<std::string> counts(head.begin() + 1, head.end());
   if (!counts.empty() && counts[0] == "BINARY")
     fail(what, "binary OFF is not supported (allowed: ASCII OFF)");
   if (counts.empty()) {
     if (records.size() < 2) fail(what, "OFF header has no vertex/face counts");
     counts = records[1].second;
-    next = 2;
+    h.next = 2;
   }
-  long long nv = -1, nf = -1, ne = 0;
-  if (counts.size() < 2 || !parse_int(counts[0], nv) || !parse_int(counts[1], nf) ||
-      (counts.size() > 2 && !parse_int(counts[2], ne)) || nv < 0 || nf < 0)
+  if (counts.size() < 2 || !parse_int(counts[0], h.nv) || !parse_int(counts[1], h.nf) ||
+      (counts.size() > 2 && !parse_int(counts[2], h.ne)) || h.nv < 0 || h.nf < 0)
     fail(what, "OFF counts line is not 'vertices faces edges' with non-negative integers");
-  const long long records_left = static_cast<long long>(records.size() - next);
-  if (records_left < nv)
-    fail(what, "header says " + plural(nv, "vertex") + ", file holds " +
+  const long long records_left = static_cast<long long>(records.size() - h.next);
+  if (records_left < h.nv)
+    fail(what, "header says " + plural(h.nv, "vertex") + ", file holds " +
                    plural(records_left, "vertex record"));
-  if (records_left - nv < nf)
-    fail(what, "header says " + plural(nf, "face") + ", file holds " +
-                   plural(records_left - nv, "face record"));
-  std::string canon = keyword + "\n" + std::to_string(nv) + " " + std::to_string(nf) + " " +
-                      std::to_string(ne) + "\n";
-  for (long long v = 0; v < nv; ++v) {
-    const auto& [line, t] = records[next + v];
+  if (records_left - h.nv < h.nf)
+    fail(what, "header says " + plural(h.nf, "face") + ", file holds " +
+                   plural(records_left - h.nv, "face record"));
+  return h;
+}
+
+/// Appends the vertex records to canon and their exact coordinates to info; fails on a bad one.
+void scan_off_vertices(const std::string& what, const TextRecords& records, const OffHeader& h,
+                       ScanInfo& info, std::string& canon) {
+  for (long long v = 0; v < h.nv; ++v) {
+    const auto& [line, t] = records[h.next + v];
     const std::string where = "line " + std::to_string(line) + ": vertex " + std::to_string(v);
     if (t.size() < 3) fail(what, where + " has " + plural(t.size(), "coordinate") + " (3 needed)");
     Vec3 p = Vec3::Zero();
@@ -349,8 +368,13 @@ std::string scan_off(const std::string& what, const std::string& text, ScanInfo&
     for (const auto& tok : t) canon += tok + " ";
     canon += "\n";
   }
-  for (long long f = 0; f < nf; ++f) {
-    const auto& [line, t] = records[next + nv + f];
+}
+
+/// Appends the face records to canon; fails on a bad corner count or vertex index.
+void scan_off_faces(const std::string& what, const TextRecords& records, const OffHeader& h,
+                    std::string& canon) {
+  for (long long f = 0; f < h.nf; ++f) {
+    const auto& [line, t] = records[h.next + h.nv + f];
     const std::string where = "line " + std::to_string(line) + ": face " + std::to_string(f);
     long long k = 0;
     if (!parse_int(t[0], k) || k < 3)
@@ -362,14 +386,24 @@ std::string scan_off(const std::string& what, const std::string& text, ScanInfo&
       long long i = 0;
       if (!parse_int(t[c], i))
         fail(what, where + " has vertex index '" + t[c] + "', which is not an integer");
-      if (i < 0 || i >= nv)
+      if (i < 0 || i >= h.nv)
         fail(what, where + " refers to vertex " + std::to_string(i) + ", but there are " +
-                       plural(nv, "vertex") + " (allowed 0.." + std::to_string(nv - 1) + ")");
+                       plural(h.nv, "vertex") + " (allowed 0.." + std::to_string(h.nv - 1) + ")");
     }
     for (long long c = 0; c <= k; ++c) canon += t[c] + " ";
     canon += "\n";
   }
-  info.faces_in_file = nf;
+}
+
+/// The canonical text of a checked OFF file (keyword, counts, one record per line, no comments).
+std::string scan_off(const std::string& what, const std::string& text, ScanInfo& info) {
+  const auto records = text_records(text);
+  const OffHeader h = off_header(what, records);
+  std::string canon = h.keyword + "\n" + std::to_string(h.nv) + " " + std::to_string(h.nf) + " " +
+                      std::to_string(h.ne) + "\n";
+  scan_off_vertices(what, records, h, info, canon);
+  scan_off_faces(what, records, h, canon);
+  info.faces_in_file = h.nf;
   return canon;
 }
 
@@ -1149,16 +1183,12 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
   return result;
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------------------------
+// File reading: format by extension, pre-scan, OpenMesh's reader, then the check of one by the
+// other.
 
-MeshReadResult mesh_from_soup(std::vector<Vec3> points, std::vector<std::vector<int>> polygons,
-                              const std::string& what, const MeshReadOptions& options) {
-  MeshReadResult r = build(Soup{std::move(points), std::move(polygons)}, what, options, false, {});
-  r.format = "soup";
-  return r;
-}
-
-MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options) {
+/// The lower-case extension of a path; fails unless it is one of the supported mesh formats.
+std::string mesh_extension(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of("/\\");
   const std::string ext = (dot == std::string::npos || (slash != std::string::npos && dot < slash))
@@ -1167,49 +1197,67 @@ MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options
   if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "off")
     fail(path, "unsupported file extension '" + (ext.empty() ? std::string() : "." + ext) +
                    "' (supported: .obj, .stl, .ply, .off)");
-  const std::string bytes = read_bytes(path);
+  return ext;
+}
 
+/// A file as its format's reader produced it, with what the pre-scan learned and prior repairs.
+struct ParsedFile {
   ScanInfo info;
   MeshRepairs prior;
   std::string format;
   Soup soup;
   bool triangle_soup = false;
+};
+
+/// Scans and reads an STL file, binary or ASCII, counting OpenMesh's own corner merges as welds.
+void read_stl(const std::string& path, const std::string& bytes, ParsedFile& in) {
+  in.triangle_soup = true;
+  // Evidence first: the exact binary size test beats a "solid" at the start of the header.
+  const bool exact_binary_size =
+      bytes.size() >= 84 &&
+      bytes.size() ==
+          84 + 50ull * read_u32_le(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
+  if (!exact_binary_size && looks_like_ascii_stl(bytes)) {
+    scan_stl_ascii(path, bytes, in.info);
+    in.format = "stl-ascii";
+    in.soup = openmesh_read(path, bytes, "stl", false);
+  } else {
+    const std::string patched = prepare_stl_binary(path, bytes, in.info, in.prior.warnings);
+    in.format = "stl-binary";
+    in.soup = openmesh_read(path, patched, "stl", true);
+  }
+  // OpenMesh's STL reader merges exactly equal corners itself; count those merges as welds.
+  in.prior.welded_vertices = static_cast<int>(std::max<long long>(
+      0, in.info.stl_vertex_records - static_cast<long long>(in.soup.points.size())));
+}
+
+/// The file's soup by its extension's pre-scan and reader.
+ParsedFile parse_file(const std::string& path, const std::string& ext, const std::string& bytes) {
+  ParsedFile in;
   if (ext == "obj") {
     if (bytes.find('\0') != std::string::npos)
       fail(path, "binary data (a NUL byte at offset " + std::to_string(bytes.find('\0')) +
                      ") in a text OBJ file");
-    info = scan_obj(path, bytes);
-    format = "obj";
-    soup = openmesh_read(path, bytes, "obj", false);
+    in.info = scan_obj(path, bytes);
+    in.format = "obj";
+    in.soup = openmesh_read(path, bytes, "obj", false);
   } else if (ext == "off") {
-    const std::string canon = scan_off(path, bytes, info);
-    format = "off";
-    soup = openmesh_read(path, canon, "off", false);
+    const std::string canon = scan_off(path, bytes, in.info);
+    in.format = "off";
+    in.soup = openmesh_read(path, canon, "off", false);
   } else if (ext == "ply") {
-    scan_ply(path, bytes, info);
-    format = "ply";
-    soup = openmesh_read(path, bytes, "ply", false);
+    scan_ply(path, bytes, in.info);
+    in.format = "ply";
+    in.soup = openmesh_read(path, bytes, "ply", false);
   } else {
-    triangle_soup = true;
-    // Evidence first: the exact binary size test beats a "solid" at the start of the header.
-    const bool exact_binary_size =
-        bytes.size() >= 84 &&
-        bytes.size() ==
-            84 + 50ull * read_u32_le(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
-    if (!exact_binary_size && looks_like_ascii_stl(bytes)) {
-      scan_stl_ascii(path, bytes, info);
-      format = "stl-ascii";
-      soup = openmesh_read(path, bytes, "stl", false);
-    } else {
-      const std::string patched = prepare_stl_binary(path, bytes, info, prior.warnings);
-      format = "stl-binary";
-      soup = openmesh_read(path, patched, "stl", true);
-    }
-    // OpenMesh's STL reader merges exactly equal corners itself; count those merges as welds.
-    prior.welded_vertices = static_cast<int>(std::max<long long>(
-        0, info.stl_vertex_records - static_cast<long long>(soup.points.size())));
+    read_stl(path, bytes, in);
   }
+  return in;
+}
 
+/// Checks the reader's soup against the pre-scan; takes the exact coordinates, counts lost faces.
+void reconcile_with_scan(const std::string& path, const ScanInfo& info, Soup& soup,
+                         MeshRepairs& prior) {
   // The reader must have seen what the scan saw; otherwise it failed silently somewhere.
   if (!info.exact_points.empty()) {
     if (info.exact_points.size() != soup.points.size())
@@ -1227,9 +1275,25 @@ MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options
   }
   for (size_t v = 0; v < soup.points.size(); ++v)
     check_point(path, "vertex " + std::to_string(v), soup.points[v]);
+}
 
-  MeshReadResult r = build(std::move(soup), path, options, triangle_soup, std::move(prior));
-  r.format = format;
+}  // namespace
+
+MeshReadResult mesh_from_soup(std::vector<Vec3> points, std::vector<std::vector<int>> polygons,
+                              const std::string& what, const MeshReadOptions& options) {
+  MeshReadResult r = build(Soup{std::move(points), std::move(polygons)}, what, options, false, {});
+  r.format = "soup";
+  return r;
+}
+
+MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options) {
+  const std::string ext = mesh_extension(path);
+  const std::string bytes = read_bytes(path);
+  ParsedFile in = parse_file(path, ext, bytes);
+  reconcile_with_scan(path, in.info, in.soup, in.prior);
+  MeshReadResult r =
+      build(std::move(in.soup), path, options, in.triangle_soup, std::move(in.prior));
+  r.format = in.format;
   return r;
 }
 
