@@ -5,6 +5,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -301,45 +302,64 @@ ScanInfo scan_obj(const std::string& what, const std::string& text) {
 // header says. So we validate the structure here and hand it a canonical text (keyword, counts, one
 // record per line, no comments).
 
-std::string scan_off(const std::string& what, const std::string& text, ScanInfo& info) {
+/// (line number, tokens) of each non-blank line of a text.
+using TextRecords = std::vector<std::pair<size_t, std::vector<std::string>>>;
+
+/// The records of a text, its comments stripped.
+TextRecords text_records(const std::string& text) {
   const auto lines = split_lines(text);
-  std::vector<std::pair<size_t, std::vector<std::string>>> records;  // (line number, tokens)
+  TextRecords records;
   for (size_t li = 0; li < lines.size(); ++li) {
     auto t = tokens(strip_comment(lines[li]));
     if (!t.empty()) records.emplace_back(li + 1, std::move(t));
   }
-  if (records.empty()) fail(what, "no OFF header (the file holds only comments or blank lines)");
-  std::vector<std::string> head = records[0].second;
-  const std::string keyword = head[0];
-  const size_t off_pos = keyword.rfind("OFF");
-  if (off_pos == std::string::npos || off_pos + 3 != keyword.size() ||
-      keyword.find_first_not_of("STCN") < off_pos)
-    fail(what, "line " + std::to_string(records[0].first) + ": header keyword is '" + keyword +
-                   "' (allowed: OFF, COFF, NOFF, CNOFF, STOFF, ...)");
+  return records;
+}
+
+/// An OFF header: its keyword, its counts, and the index of the first vertex record.
+struct OffHeader {
+  std::string keyword;
+  long long nv = -1, nf = -1, ne = 0;
   size_t next = 1;
+};
+
+/// The OFF header of the records; fails on a bad keyword or counts, or fewer records than counted.
+OffHeader off_header(const std::string& what, const TextRecords& records) {
+  if (records.empty()) fail(what, "no OFF header (the file holds only comments or blank lines)");
+  OffHeader h;
+  const std::vector<std::string>& head = records[0].second;
+  h.keyword = head[0];
+  const size_t off_pos = h.keyword.rfind("OFF");
+  if (off_pos == std::string::npos || off_pos + 3 != h.keyword.size() ||
+      h.keyword.find_first_not_of("STCN") < off_pos)
+    fail(what, "line " + std::to_string(records[0].first) + ": header keyword is '" + h.keyword +
+                   "' (allowed: OFF, COFF, NOFF, CNOFF, STOFF, ...)");
   std::vector<std::string> counts(head.begin() + 1, head.end());
   if (!counts.empty() && counts[0] == "BINARY")
     fail(what, "binary OFF is not supported (allowed: ASCII OFF)");
   if (counts.empty()) {
     if (records.size() < 2) fail(what, "OFF header has no vertex/face counts");
     counts = records[1].second;
-    next = 2;
+    h.next = 2;
   }
-  long long nv = -1, nf = -1, ne = 0;
-  if (counts.size() < 2 || !parse_int(counts[0], nv) || !parse_int(counts[1], nf) ||
-      (counts.size() > 2 && !parse_int(counts[2], ne)) || nv < 0 || nf < 0)
+  if (counts.size() < 2 || !parse_int(counts[0], h.nv) || !parse_int(counts[1], h.nf) ||
+      (counts.size() > 2 && !parse_int(counts[2], h.ne)) || h.nv < 0 || h.nf < 0)
     fail(what, "OFF counts line is not 'vertices faces edges' with non-negative integers");
-  const long long records_left = static_cast<long long>(records.size() - next);
-  if (records_left < nv)
-    fail(what, "header says " + plural(nv, "vertex") + ", file holds " +
+  const long long records_left = static_cast<long long>(records.size() - h.next);
+  if (records_left < h.nv)
+    fail(what, "header says " + plural(h.nv, "vertex") + ", file holds " +
                    plural(records_left, "vertex record"));
-  if (records_left - nv < nf)
-    fail(what, "header says " + plural(nf, "face") + ", file holds " +
-                   plural(records_left - nv, "face record"));
-  std::string canon = keyword + "\n" + std::to_string(nv) + " " + std::to_string(nf) + " " +
-                      std::to_string(ne) + "\n";
-  for (long long v = 0; v < nv; ++v) {
-    const auto& [line, t] = records[next + v];
+  if (records_left - h.nv < h.nf)
+    fail(what, "header says " + plural(h.nf, "face") + ", file holds " +
+                   plural(records_left - h.nv, "face record"));
+  return h;
+}
+
+/// Appends the vertex records to canon and their exact coordinates to info; fails on a bad one.
+void scan_off_vertices(const std::string& what, const TextRecords& records, const OffHeader& h,
+                       ScanInfo& info, std::string& canon) {
+  for (long long v = 0; v < h.nv; ++v) {
+    const auto& [line, t] = records[h.next + v];
     const std::string where = "line " + std::to_string(line) + ": vertex " + std::to_string(v);
     if (t.size() < 3) fail(what, where + " has " + plural(t.size(), "coordinate") + " (3 needed)");
     Vec3 p = Vec3::Zero();
@@ -348,8 +368,13 @@ std::string scan_off(const std::string& what, const std::string& text, ScanInfo&
     for (const auto& tok : t) canon += tok + " ";
     canon += "\n";
   }
-  for (long long f = 0; f < nf; ++f) {
-    const auto& [line, t] = records[next + nv + f];
+}
+
+/// Appends the face records to canon; fails on a bad corner count or vertex index.
+void scan_off_faces(const std::string& what, const TextRecords& records, const OffHeader& h,
+                    std::string& canon) {
+  for (long long f = 0; f < h.nf; ++f) {
+    const auto& [line, t] = records[h.next + h.nv + f];
     const std::string where = "line " + std::to_string(line) + ": face " + std::to_string(f);
     long long k = 0;
     if (!parse_int(t[0], k) || k < 3)
@@ -361,14 +386,24 @@ std::string scan_off(const std::string& what, const std::string& text, ScanInfo&
       long long i = 0;
       if (!parse_int(t[c], i))
         fail(what, where + " has vertex index '" + t[c] + "', which is not an integer");
-      if (i < 0 || i >= nv)
+      if (i < 0 || i >= h.nv)
         fail(what, where + " refers to vertex " + std::to_string(i) + ", but there are " +
-                       plural(nv, "vertex") + " (allowed 0.." + std::to_string(nv - 1) + ")");
+                       plural(h.nv, "vertex") + " (allowed 0.." + std::to_string(h.nv - 1) + ")");
     }
     for (long long c = 0; c <= k; ++c) canon += t[c] + " ";
     canon += "\n";
   }
-  info.faces_in_file = nf;
+}
+
+/// The canonical text of a checked OFF file (keyword, counts, one record per line, no comments).
+std::string scan_off(const std::string& what, const std::string& text, ScanInfo& info) {
+  const auto records = text_records(text);
+  const OffHeader h = off_header(what, records);
+  std::string canon = h.keyword + "\n" + std::to_string(h.nv) + " " + std::to_string(h.nf) + " " +
+                      std::to_string(h.ne) + "\n";
+  scan_off_vertices(what, records, h, info, canon);
+  scan_off_faces(what, records, h, canon);
+  info.faces_in_file = h.nf;
   return canon;
 }
 
@@ -497,32 +532,61 @@ uint64_t read_uint(const unsigned char* p, int size, bool big_endian) {
   return v;
 }
 
-void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info) {
+/// A PLY header: its lines with their numbers, the body's offset, the format and the elements.
+struct PlyHeader {
+  std::vector<std::pair<size_t, std::string>> lines;  // (line number, text), up to end_header
+  size_t body = std::string::npos;                    // offset of the first byte after end_header
+  std::string format;
+  std::vector<PlyElement> elements;
+};
+
+/// The header lines up to "end_header" and the body's offset; fails without "ply" or end_header.
+void read_ply_header_lines(const std::string& what, const std::string& bytes, PlyHeader& h) {
   // Header lines end with LF or CRLF; find "end_header" as a whole line.
-  size_t pos = 0, body = std::string::npos;
-  std::vector<std::pair<size_t, std::string>> header;
+  size_t pos = 0;
   size_t line_no = 0;
   while (pos < bytes.size()) {
     size_t end = bytes.find('\n', pos);
     if (end == std::string::npos) break;
     std::string line = bytes.substr(pos, end - pos);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    header.emplace_back(++line_no, line);
+    h.lines.emplace_back(++line_no, line);
     pos = end + 1;
     if (line == "end_header") {
-      body = pos;
+      h.body = pos;
       break;
     }
-    if (header.size() > 100000) break;
+    if (h.lines.size() > 100000) break;
   }
-  if (header.empty() || header[0].second != "ply")
+  if (h.lines.empty() || h.lines[0].second != "ply")
     fail(what, "not a PLY file (the first line must be 'ply')");
-  if (body == std::string::npos) fail(what, "PLY header has no 'end_header' line");
-  std::string format;
-  std::vector<PlyElement> elements;
-  for (size_t i = 1; i < header.size(); ++i) {
-    const auto t = tokens(header[i].second);
-    const std::string where = "line " + std::to_string(header[i].first);
+  if (h.body == std::string::npos) fail(what, "PLY header has no 'end_header' line");
+}
+
+/// The property a "property" line declares (tokens t); fails on an unknown type.
+PlyProperty ply_property(const std::string& what, const std::string& where,
+                         const std::vector<std::string>& t) {
+  PlyProperty p;
+  if (t[1] == "list") {
+    p.is_list = true;
+    p.count_size = ply_type_size(t[2]);
+    p.size = ply_type_size(t[3]);
+    p.name = t[4];
+    if (p.count_size == 0 || p.size == 0)
+      fail(what, where + ": unknown list types '" + t[2] + " " + t[3] + "'");
+  } else {
+    p.size = ply_type_size(t[1]);
+    p.name = t[2];
+    if (p.size == 0) fail(what, where + ": unknown property type '" + t[1] + "'");
+  }
+  return p;
+}
+
+/// The format and elements the header lines declare; fails on any malformed structural line.
+void parse_ply_header(const std::string& what, PlyHeader& h) {
+  for (size_t i = 1; i < h.lines.size(); ++i) {
+    const auto t = tokens(h.lines[i].second);
+    const std::string where = "line " + std::to_string(h.lines[i].first);
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info" || t[0] == "end_header") continue;
     // OpenMesh's header parser loops forever on some unexpected tokens (found by fuzzing), so every
     // structural line must have exactly the shape the PLY spec gives it.
@@ -532,38 +596,29 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
                      std::to_string(want) + ")");
     if (t[0] == "format") {
       if (t[2] != "1.0") fail(what, where + ": PLY version '" + t[2] + "' (allowed: 1.0)");
-      format = t[1];
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        fail(what, where + ": PLY format '" + format +
+      h.format = t[1];
+      if (h.format != "ascii" && h.format != "binary_little_endian" &&
+          h.format != "binary_big_endian")
+        fail(what, where + ": PLY format '" + h.format +
                        "' (allowed: ascii, binary_little_endian, binary_big_endian)");
     } else if (t[0] == "element") {
       long long n = -1;
       if (!parse_int(t[2], n) || n < 0)
         fail(what, where + ": element line needs a name and a non-negative count");
-      elements.push_back({t[1], n, {}});
+      h.elements.push_back({t[1], n, {}});
     } else if (t[0] == "property") {
-      if (elements.empty()) fail(what, where + ": property before any element");
-      PlyProperty p;
-      if (t[1] == "list") {
-        p.is_list = true;
-        p.count_size = ply_type_size(t[2]);
-        p.size = ply_type_size(t[3]);
-        p.name = t[4];
-        if (p.count_size == 0 || p.size == 0)
-          fail(what, where + ": unknown list types '" + t[2] + " " + t[3] + "'");
-      } else {
-        p.size = ply_type_size(t[1]);
-        p.name = t[2];
-        if (p.size == 0) fail(what, where + ": unknown property type '" + t[1] + "'");
-      }
-      elements.back().props.push_back(p);
+      if (h.elements.empty()) fail(what, where + ": property before any element");
+      h.elements.back().props.push_back(ply_property(what, where, t));
     } else {
       fail(what, where + ": unknown header keyword '" + t[0] + "'");
     }
   }
-  if (format.empty()) fail(what, "PLY header has no format line");
-  const bool ascii = format == "ascii";
-  const long double remaining = static_cast<long double>(bytes.size() - body);
+  if (h.format.empty()) fail(what, "PLY header has no format line");
+}
+
+/// Fails when the declared records cannot fit in the `remaining` bytes after the header.
+void check_ply_counts_fit(const std::string& what, const std::vector<PlyElement>& elements,
+                          bool ascii, long double remaining) {
   // Minimum bytes per record: binary the scalar sizes plus list counts (plus 3 indices for faces,
   // which need them to be faces at all); ASCII at least one digit and one separator per value.
   long double needed = 0;
@@ -582,57 +637,71 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
                      " records (at least " + std::to_string(rec) + " bytes each), but only " +
                      plural(static_cast<long long>(remaining), "byte") + " follow the header");
   }
+}
+
+/// The count of the (last) "face" element; 0 without one.
+long long ply_face_count(const std::vector<PlyElement>& elements) {
   long long faces = 0;
   for (const auto& e : elements)
     if (e.name == "face") faces = e.count;
-  info.faces_in_file = faces;
+  return faces;
+}
 
-  if (!ascii) {
-    const bool big = format == "binary_big_endian";
-    const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
-    size_t at = body;
-    for (const auto& e : elements)
-      for (long long r = 0; r < e.count; ++r)
-        for (const auto& p : e.props) {
-          if (!p.is_list) {
-            at += p.size;
-          } else {
-            if (at + p.count_size > bytes.size()) break;
-            const uint64_t n = read_uint(u + at, p.count_size, big);
-            at += p.count_size;
-            if (n > (bytes.size() - std::min(at, bytes.size())) / p.size)
-              fail(what,
-                   e.name + " " + std::to_string(r) + ": list '" + p.name + "' says " +
-                       std::to_string(n) + " items, but only " +
-                       plural(static_cast<long long>(bytes.size() - std::min(at, bytes.size())),
-                              "byte") +
-                       " remain");
-            at += n * p.size;
-          }
-          if (at > bytes.size())
-            fail(what, e.name + " " + std::to_string(r) + " runs past the end of the file");
+/// Walks a binary body record by record; fails on a list or record running past the end.
+void check_ply_binary_body(const std::string& what, const std::string& bytes, const PlyHeader& h) {
+  const bool big = h.format == "binary_big_endian";
+  const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
+  size_t at = h.body;
+  for (const auto& e : h.elements)
+    for (long long r = 0; r < e.count; ++r)
+      for (const auto& p : e.props) {
+        if (!p.is_list) {
+          at += p.size;
+        } else {
+          if (at + p.count_size > bytes.size()) break;
+          const uint64_t n = read_uint(u + at, p.count_size, big);
+          at += p.count_size;
+          if (n > (bytes.size() - std::min(at, bytes.size())) / p.size)
+            fail(what, e.name + " " + std::to_string(r) + ": list '" + p.name + "' says " +
+                           std::to_string(n) + " items, but only " +
+                           plural(static_cast<long long>(bytes.size() - std::min(at, bytes.size())),
+                                  "byte") +
+                           " remain");
+          at += n * p.size;
         }
-    return;
+        if (at > bytes.size())
+          fail(what, e.name + " " + std::to_string(r) + " runs past the end of the file");
+      }
+}
+
+/// Columns of x, y and z among an element's properties before its first list (-1: not there).
+std::array<int, 3> ply_xyz_columns(const PlyElement& e) {
+  std::array<int, 3> ix = {-1, -1, -1};
+  for (size_t k = 0; k < e.props.size(); ++k) {
+    if (e.props[k].is_list) break;  // positions after a list are not fixed; rely on the reader
+    for (int c = 0; c < 3; ++c)
+      if (e.props[k].name == std::string(1, static_cast<char>('x' + c)))
+        ix[c] = static_cast<int>(k);
   }
-  // ASCII body: one record per line. Check the vertex coordinates ourselves, since istream turns
-  // "nan" into a silent failure that leaves zeros behind.
-  const auto lines = split_lines(bytes.substr(body));
+  return ix;
+}
+
+/// The exact vertex coordinates of an ASCII body (one record per line), into info.exact_points.
+void scan_ply_ascii_vertices(const std::string& what, const std::string& bytes, const PlyHeader& h,
+                             ScanInfo& info) {
+  // Check the vertex coordinates ourselves, since istream turns "nan" into a silent failure that
+  // leaves zeros behind.
+  const auto lines = split_lines(bytes.substr(h.body));
   size_t li = 0;
-  for (const auto& e : elements) {
+  for (const auto& e : h.elements) {
     if (e.name != "vertex") {
       li += e.count;
       continue;
     }
-    int ix[3] = {-1, -1, -1};
-    for (size_t k = 0; k < e.props.size(); ++k) {
-      if (e.props[k].is_list) break;  // positions after a list are not fixed; rely on the reader
-      for (int c = 0; c < 3; ++c)
-        if (e.props[k].name == std::string(1, static_cast<char>('x' + c)))
-          ix[c] = static_cast<int>(k);
-    }
+    const std::array<int, 3> ix = ply_xyz_columns(e);
     for (long long v = 0; v < e.count; ++v, ++li) {
       const std::string where =
-          "line " + std::to_string(header.size() + li + 1) + ": vertex " + std::to_string(v);
+          "line " + std::to_string(h.lines.size() + li + 1) + ": vertex " + std::to_string(v);
       if (li >= lines.size())
         fail(what,
              "header says " + plural(e.count, "vertex") + ", file holds " + std::to_string(v));
@@ -648,6 +717,20 @@ void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info)
       if (ix[0] >= 0 && ix[1] >= 0 && ix[2] >= 0) info.exact_points.push_back(p);
     }
   }
+}
+
+/// Checks a PLY file's header and body before OpenMesh reads it; records what the validation needs.
+void scan_ply(const std::string& what, const std::string& bytes, ScanInfo& info) {
+  PlyHeader h;
+  read_ply_header_lines(what, bytes, h);
+  parse_ply_header(what, h);
+  const bool ascii = h.format == "ascii";
+  check_ply_counts_fit(what, h.elements, ascii, static_cast<long double>(bytes.size() - h.body));
+  info.faces_in_file = ply_face_count(h.elements);
+  if (ascii)
+    scan_ply_ascii_vertices(what, bytes, h, info);
+  else
+    check_ply_binary_body(what, bytes, h);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -700,24 +783,22 @@ int direction(const Face& f, int a, int b) {
   return 0;
 }
 
-/// The shared validation/repair pipeline. `triangle_soup` forces the tolerance weld (STL); `prior`
-/// carries repairs already made by the reader (OpenMesh's own exact STL merge, dropped faces).
-MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& options,
-                     bool triangle_soup, MeshRepairs prior) {
-  MeshReadResult result;
-  MeshRepairs& rep = result.repairs;
-  rep = std::move(prior);
-  auto& pts = soup.points;
-  const int n = static_cast<int>(pts.size());
+// The steps of build(), in the order they run. Each fails with an InputError or returns what the
+// next step needs; repairs are counted (and their warnings written) into the MeshRepairs given.
 
-  // 1. Empty.
-  if (pts.empty()) fail(what, "the mesh has no vertices");
+/// Step 1: fails on a soup without vertices or faces, or with a non-finite or absurd coordinate.
+void check_not_empty(const Soup& soup, const std::string& what) {
+  const int n = static_cast<int>(soup.points.size());
+  if (soup.points.empty()) fail(what, "the mesh has no vertices");
   if (soup.polygons.empty()) fail(what, "the mesh has " + plural(n, "vertex") + " but no faces");
-  for (int v = 0; v < n; ++v) check_point(what, "vertex " + std::to_string(v), pts[v]);
+  for (int v = 0; v < n; ++v) check_point(what, "vertex " + std::to_string(v), soup.points[v]);
+}
 
-  // 2. Indices and corner counts.
-  for (size_t f = 0; f < soup.polygons.size(); ++f) {
-    const auto& poly = soup.polygons[f];
+/// Step 2: fails on a polygon with fewer than 3 corners or a corner outside the n vertices.
+void check_polygon_indices(const std::vector<std::vector<int>>& polygons, int n,
+                           const std::string& what) {
+  for (size_t f = 0; f < polygons.size(); ++f) {
+    const auto& poly = polygons[f];
     if (poly.size() < 3)
       fail(what, "face " + std::to_string(f) + " has " + plural(poly.size(), "vertex") +
                      " (at least 3 needed)");
@@ -727,83 +808,131 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
                        ", but there are " + plural(n, "vertex") + " (allowed 0.." +
                        std::to_string(n - 1) + ")");
   }
+}
 
-  // 3. Fan triangulation.
+/// Step 3: the polygons fan-triangulated from their first corner; counts the polygons split.
+std::vector<Face> fan_triangles(const std::vector<std::vector<int>>& polygons, MeshRepairs& rep) {
   std::vector<Face> tris;
-  tris.reserve(soup.polygons.size());
-  for (const auto& poly : soup.polygons) {
+  tris.reserve(polygons.size());
+  for (const auto& poly : polygons) {
     if (poly.size() > 3) ++rep.triangulated_polygons;
     for (size_t k = 1; k + 1 < poly.size(); ++k) tris.push_back({poly[0], poly[k], poly[k + 1]});
   }
   if (rep.triangulated_polygons > 0)
     rep.warnings.push_back("fan-triangulated " + plural(rep.triangulated_polygons, "polygon") +
                            " with more than 3 vertices");
+  return tris;
+}
 
+/// Axis-aligned bounding box: its low corner and its diagonal (the model size, in mm).
+struct Bounds {
+  Vec3 lo = Vec3::Zero();
+  double diag_mm = 0;
+};
+
+/// The bounding box of (non-empty) points; the weld grid starts at its low corner.
+Bounds bounding_box(const std::vector<Vec3>& pts) {
   Vec3 lo = pts[0], hi = pts[0];
   for (const auto& p : pts) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const double diag_mm = (hi - lo).norm();
+  return {lo, (hi - lo).norm()};
+}
 
-  // 4. Welding. Exact duplicates always; a tolerance weld only for triangle soups (STL, or a soup
-  // in which no vertex is shared by two polygons), because in an indexed mesh the connectivity is
-  // the author's: two close but distinct vertices may be the two sides of a deliberate slit.
-  std::vector<int> remap(n);
-  int welded_here = 0;
-  {
-    std::unordered_map<std::array<uint64_t, 3>, int, Vec3Hash> first;
-    first.reserve(pts.size());
-    for (int v = 0; v < n; ++v) {
-      auto [it, inserted] = first.emplace(exact_key(pts[v]), v);
-      remap[v] = it->second;
-      if (!inserted) ++welded_here;
+/// Welding's outcome: remap[v] = the vertex v merged into (v itself if kept); `welded` = merges.
+struct Weld {
+  std::vector<int> remap;
+  int welded = 0;
+};
+
+/// Step 4a: maps every vertex to the first vertex at the same coordinates (-0 equal to +0).
+Weld exact_weld(const std::vector<Vec3>& pts) {
+  const int n = static_cast<int>(pts.size());
+  Weld weld;
+  weld.remap.resize(n);
+  std::unordered_map<std::array<uint64_t, 3>, int, Vec3Hash> first;
+  first.reserve(pts.size());
+  for (int v = 0; v < n; ++v) {
+    auto [it, inserted] = first.emplace(exact_key(pts[v]), v);
+    weld.remap[v] = it->second;
+    if (!inserted) ++weld.welded;
+  }
+  return weld;
+}
+
+/// True for a triangle soup: an STL file, or polygons of which no two share a vertex.
+bool is_soup(const std::vector<std::vector<int>>& polygons, int n, bool triangle_soup) {
+  if (triangle_soup) return true;
+  if (polygons.size() <= 1) return false;
+  std::vector<int> uses(n, 0);
+  for (const auto& poly : polygons)
+    for (int i : poly) ++uses[i];
+  return std::all_of(uses.begin(), uses.end(), [](int u) { return u <= 1; });
+}
+
+/// Step 4b: merges each vertex the exact weld kept into the lowest-index such vertex within tol_mm.
+void tolerance_weld(const std::vector<Vec3>& pts, const Vec3& lo, double tol_mm, Weld& weld) {
+  const int n = static_cast<int>(pts.size());
+  auto& remap = weld.remap;
+  // Hash grid with cell = tolerance: a vertex within tolerance lies in one of the 27 cells
+  // around. Vertices are visited in index order and only survivors are inserted, so the lowest
+  // index wins.
+  CellGrid grid(tol_mm, lo);
+  for (int v = 0; v < n; ++v) {
+    if (remap[v] != v) continue;  // already an exact duplicate
+    int found = -1;
+    // The first cell (in the grid's fixed order) that holds a vertex within tolerance decides.
+    grid.visit_near(pts[v], [&](const std::vector<size_t>& cell) {
+      for (size_t w : cell)
+        if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || static_cast<int>(w) < found))
+          found = static_cast<int>(w);
+      return found >= 0;
+    });
+    if (found >= 0) {
+      remap[v] = found;
+      ++weld.welded;
+    } else {
+      grid.insert(pts[v], static_cast<size_t>(v));
     }
   }
-  bool soup_like = triangle_soup;
-  if (!soup_like && soup.polygons.size() > 1) {
-    std::vector<int> uses(n, 0);
-    for (const auto& poly : soup.polygons)
-      for (int i : poly) ++uses[i];
-    soup_like = std::all_of(uses.begin(), uses.end(), [](int u) { return u <= 1; });
-  }
-  const double tol_mm = options.weld_tolerance_rel * diag_mm;
+  for (int v = 0; v < n; ++v) remap[v] = remap[remap[v]];
+}
+
+/// Step 4: the weld of the soup's vertices (exact, plus tolerance for soups); counts the merges.
+Weld weld_vertices(const Soup& soup, const Bounds& box, const MeshReadOptions& options,
+                   bool triangle_soup, MeshRepairs& rep) {
+  // Exact duplicates always; a tolerance weld only for triangle soups (STL, or a soup in which no
+  // vertex is shared by two polygons), because in an indexed mesh the connectivity is the author's:
+  // two close but distinct vertices may be the two sides of a deliberate slit.
+  Weld weld = exact_weld(soup.points);
+  const int n = static_cast<int>(soup.points.size());
+  const bool soup_like = is_soup(soup.polygons, n, triangle_soup);
+  const double tol_mm = options.weld_tolerance_rel * box.diag_mm;
   if (soup_like && tol_mm > 0) {
     rep.weld_tolerance_mm = tol_mm;
-    // Hash grid with cell = tolerance: a vertex within tolerance lies in one of the 27 cells
-    // around. Vertices are visited in index order and only survivors are inserted, so the lowest
-    // index wins.
-    CellGrid grid(tol_mm, lo);
-    for (int v = 0; v < n; ++v) {
-      if (remap[v] != v) continue;  // already an exact duplicate
-      int found = -1;
-      // The first cell (in the grid's fixed order) that holds a vertex within tolerance decides.
-      grid.visit_near(pts[v], [&](const std::vector<size_t>& cell) {
-        for (size_t w : cell)
-          if ((pts[w] - pts[v]).norm() <= tol_mm && (found < 0 || static_cast<int>(w) < found))
-            found = static_cast<int>(w);
-        return found >= 0;
-      });
-      if (found >= 0) {
-        remap[v] = found;
-        ++welded_here;
-      } else {
-        grid.insert(pts[v], static_cast<size_t>(v));
-      }
-    }
-    for (int v = 0; v < n; ++v) remap[v] = remap[remap[v]];
+    tolerance_weld(soup.points, box.lo, tol_mm, weld);
   }
-  rep.welded_vertices += welded_here;
+  rep.welded_vertices += weld.welded;
   if (rep.welded_vertices > 0)
     rep.warnings.push_back("merged " + plural(rep.welded_vertices, "duplicate vertex") +
                            (rep.weld_tolerance_mm > 0
                                 ? " (exact, or within " + num(rep.weld_tolerance_mm) +
                                       " mm = " + num(options.weld_tolerance_rel) + " × model size)"
                                 : " (exact duplicates)"));
-  for (auto& t : tris)
-    for (int& i : t) i = remap[i];
+  return weld;
+}
 
-  // 5. Degenerate and duplicate faces, then unused vertices.
+/// Replaces every corner index i of the faces by index[i].
+void renumber_corners(std::vector<Face>& faces, const std::vector<int>& index) {
+  for (auto& t : faces)
+    for (int& i : t) i = index[i];
+}
+
+/// Step 5a: the triangles minus zero-area and duplicate ones (counted), in order; fails if none.
+std::vector<Face> nondegenerate_unique_faces(const std::vector<Face>& tris,
+                                             const std::vector<Vec3>& pts, double diag_mm,
+                                             MeshRepairs& rep, const std::string& what) {
   const double min_area2 =
       1e-12 * diag_mm * diag_mm;  // area threshold (mm²), relative to model size
   std::vector<Face> kept;
@@ -834,153 +963,232 @@ MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& 
   if (rep.dropped_duplicate_faces > 0)
     rep.warnings.push_back("dropped " + plural(rep.dropped_duplicate_faces, "duplicate face"));
   if (kept.empty()) fail(what, "no face is left after dropping zero-area and duplicate faces");
+  return kept;
+}
 
+/// The mesh's vertices: points[i] is vertex i, source[i] its index in the input's vertex list.
+struct Vertices {
+  std::vector<Vec3> points;
+  std::vector<int> source;
+};
+
+/// How error messages name vertex v: its input index and its coordinates.
+std::string vertex_name(const Vertices& vs, int v) {
+  return "vertex " + std::to_string(vs.source[v]) + " " + point_str(vs.points[v]);
+}
+
+/// Step 5b: the vertices some face uses, in input order, with the faces renumbered to them.
+Vertices used_vertices(std::vector<Face>& faces, const std::vector<Vec3>& pts, int welded,
+                       MeshRepairs& rep) {
   // Unused vertices (welded-away duplicates, isolated points) are removed because an isolated
   // vertex has no boundary distance and makes the later linear systems singular. Survivors keep
   // their relative order, so a file without such vertices keeps its indices exactly.
+  const int n = static_cast<int>(pts.size());
   std::vector<int> new_index(n, -1);
-  for (const auto& t : kept)
+  for (const auto& t : faces)
     for (int i : t) new_index[i] = 0;
-  std::vector<Vec3> points;
+  Vertices vs;
   for (int v = 0; v < n; ++v)
     if (new_index[v] == 0) {
-      new_index[v] = static_cast<int>(points.size());
-      points.push_back(pts[v]);
-      result.source_vertex.push_back(v);
+      new_index[v] = static_cast<int>(vs.points.size());
+      vs.points.push_back(pts[v]);
+      vs.source.push_back(v);
     }
-  const int unused = n - static_cast<int>(points.size()) - welded_here;
+  const int unused = n - static_cast<int>(vs.points.size()) - welded;
   rep.dropped_unused_vertices = std::max(0, unused);
   if (rep.dropped_unused_vertices > 0)
     rep.warnings.push_back("dropped " + plural(rep.dropped_unused_vertices, "unused vertex") +
                            " (the others keep their order)");
-  for (auto& t : kept)
-    for (int& i : t) i = new_index[i];
-  const auto& src = result.source_vertex;
-  auto vname = [&](int v) {
-    return "vertex " + std::to_string(src[v]) + " " + point_str(points[v]);
-  };
+  renumber_corners(faces, new_index);
+  return vs;
+}
 
-  // 6. Manifoldness: edges with more than two faces, then vertices where separate fans meet.
-  std::unordered_map<uint64_t, std::vector<int>> edge_faces;
-  edge_faces.reserve(kept.size() * 2);
-  for (size_t f = 0; f < kept.size(); ++f)
+/// edge_key(a, b) → the faces with a and b as consecutive corners, in face order.
+using EdgeFaces = std::unordered_map<uint64_t, std::vector<int>>;
+
+/// The faces on each edge.
+EdgeFaces edge_faces_of(const std::vector<Face>& faces) {
+  EdgeFaces edge_faces;
+  edge_faces.reserve(faces.size() * 2);
+  for (size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      edge_faces[edge_key(kept[f][k], kept[f][(k + 1) % 3])].push_back(int(f));
-  for (size_t f = 0; f < kept.size(); ++f)
+      edge_faces[edge_key(faces[f][k], faces[f][(k + 1) % 3])].push_back(int(f));
+  return edge_faces;
+}
+
+/// Step 6a: fails on the first edge (in face order) that more than two faces share.
+void check_manifold_edges(const std::vector<Face>& faces, const EdgeFaces& edge_faces,
+                          const Vertices& vs, const std::string& what) {
+  for (size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const int a = kept[f][k], b = kept[f][(k + 1) % 3];
-      const auto& fs = edge_faces[edge_key(a, b)];
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      const auto& fs = edge_faces.at(edge_key(a, b));
       if (fs.size() > 2)
-        fail(what, "non-manifold edge between " + vname(a) + " and " + vname(b) + ": shared by " +
-                       std::to_string(fs.size()) + " faces (allowed: at most 2)");
+        fail(what, "non-manifold edge between " + vertex_name(vs, a) + " and " +
+                       vertex_name(vs, b) + ": shared by " + std::to_string(fs.size()) +
+                       " faces (allowed: at most 2)");
     }
-  auto corner = [&](int f, int v) {
-    for (int k = 0; k < 3; ++k)
-      if (kept[f][k] == v) return 3 * f + k;
-    return -1;
-  };
-  UnionFind fans(3 * kept.size());
+}
+
+/// Index 3f + k of the corner of face f at vertex v (-1 when f does not contain v).
+int corner_index(const std::vector<Face>& faces, int f, int v) {
+  for (int k = 0; k < 3; ++k)
+    if (faces[f][k] == v) return 3 * f + k;
+  return -1;
+}
+
+/// Step 6b: fails on the first vertex (in corner order) where two fans of faces meet.
+void check_manifold_vertices(const std::vector<Face>& faces, const EdgeFaces& edge_faces,
+                             const Vertices& vs, const std::string& what) {
+  // Corners united across every edge with two faces form the fans; a manifold vertex has one.
+  UnionFind fans(3 * faces.size());
   for (const auto& [key, fs] : edge_faces) {
     if (fs.size() != 2) continue;
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    fans.unite(corner(fs[0], a), corner(fs[1], a));
-    fans.unite(corner(fs[0], b), corner(fs[1], b));
+    fans.unite(corner_index(faces, fs[0], a), corner_index(faces, fs[1], a));
+    fans.unite(corner_index(faces, fs[0], b), corner_index(faces, fs[1], b));
   }
-  {
-    std::vector<int> fan_of(points.size(), -1);
-    for (size_t c = 0; c < 3 * kept.size(); ++c) {
-      const int v = kept[c / 3][c % 3];
-      const int root = fans.find(static_cast<int>(c));
-      if (fan_of[v] < 0)
-        fan_of[v] = root;
-      else if (fan_of[v] != root)
-        fail(what, "non-manifold vertex: two fans of faces meet at " + vname(v) +
-                       " (allowed: one disk or half-disk of faces per vertex)");
-    }
+  std::vector<int> fan_of(vs.points.size(), -1);
+  for (size_t c = 0; c < 3 * faces.size(); ++c) {
+    const int v = faces[c / 3][c % 3];
+    const int root = fans.find(static_cast<int>(c));
+    if (fan_of[v] < 0)
+      fan_of[v] = root;
+    else if (fan_of[v] != root)
+      fail(what, "non-manifold vertex: two fans of faces meet at " + vertex_name(vs, v) +
+                     " (allowed: one disk or half-disk of faces per vertex)");
   }
+}
 
-  // 7. Orientation by propagation over shared edges, per connected component.
-  std::vector<int> flip(kept.size(), -1);  // -1 unvisited, 0 keep, 1 flip
+/// A connected component: its faces in visiting order; closed when no edge has a single face.
+struct Component {
+  std::vector<int> faces;
+  bool closed = true;
+};
+
+/// Step 7a: the component of `seed`, with flip[f] (0 keep, 1 flip) consistent across its edges.
+Component propagate_orientation(size_t seed, const std::vector<Face>& faces,
+                                const EdgeFaces& edge_faces, std::vector<int>& flip,
+                                const Vertices& vs, const std::string& what) {
+  Component comp{{static_cast<int>(seed)}, true};
+  flip[seed] = 0;
+  for (size_t q = 0; q < comp.faces.size(); ++q) {
+    const int f = comp.faces[q];
+    for (int k = 0; k < 3; ++k) {
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      const auto& fs = edge_faces.at(edge_key(a, b));
+      if (fs.size() < 2) {
+        comp.closed = false;
+        continue;
+      }
+      const int g = fs[0] == f ? fs[1] : fs[0];
+      const int dir_f = direction(faces[f], a, b) * (flip[f] ? -1 : 1);
+      const int dir_g_raw = direction(faces[g], a, b);
+      // Consistent neighbours run the shared edge in opposite directions.
+      const int want = dir_g_raw == -dir_f ? 0 : 1;
+      if (flip[g] < 0) {
+        flip[g] = want;
+        comp.faces.push_back(g);
+      } else if (flip[g] != want) {
+        fail(what, "non-orientable surface (like a Möbius strip): the component containing face " +
+                       std::to_string(seed) + " cannot be oriented consistently across the edge " +
+                       vertex_name(vs, a) + " - " + vertex_name(vs, b));
+      }
+    }
+  }
+  return comp;
+}
+
+/// Step 7b: whether the whole component must be reversed after propagation (closed: outward).
+bool reverse_component(const Component& comp, const std::vector<int>& flip,
+                       const std::vector<Face>& faces, const std::vector<Vec3>& points) {
+  if (comp.closed) {
+    // Outward: positive signed volume (divergence theorem over the closed component).
+    double volume6 = 0;
+    for (int f : comp.faces) {
+      const Face& t = faces[f];
+      const double s = points[t[0]].dot(points[t[1]].cross(points[t[2]]));
+      volume6 += flip[f] ? -s : s;
+    }
+    return volume6 < 0;
+  }
+  // An open surface has no outside; keep the orientation most of its faces already have.
+  int flips = 0;
+  for (int f : comp.faces) flips += flip[f];
+  return 2 * flips > static_cast<int>(comp.faces.size());
+}
+
+/// Step 7c: reverses the component's faces that need it; returns how many were reversed.
+int apply_flips(const Component& comp, bool reverse_all, std::vector<int>& flip,
+                std::vector<Face>& faces) {
+  int flipped = 0;
+  for (int f : comp.faces) {
+    if (reverse_all) flip[f] = 1 - flip[f];
+    if (flip[f]) {
+      std::swap(faces[f][1], faces[f][2]);
+      ++flipped;
+    }
+  }
+  return flipped;
+}
+
+/// Step 7: orients the faces consistently by propagation, per component; counts the flips.
+void orient_consistently(std::vector<Face>& faces, const EdgeFaces& edge_faces, const Vertices& vs,
+                         const std::string& what, MeshRepairs& rep) {
+  std::vector<int> flip(faces.size(), -1);  // -1 unvisited, 0 keep, 1 flip
   int flipped_total = 0;
-  for (size_t seed = 0; seed < kept.size(); ++seed) {
+  for (size_t seed = 0; seed < faces.size(); ++seed) {
     if (flip[seed] >= 0) continue;
-    std::vector<int> comp{static_cast<int>(seed)};
-    flip[seed] = 0;
-    bool closed = true;
-    for (size_t q = 0; q < comp.size(); ++q) {
-      const int f = comp[q];
-      for (int k = 0; k < 3; ++k) {
-        const int a = kept[f][k], b = kept[f][(k + 1) % 3];
-        const auto& fs = edge_faces[edge_key(a, b)];
-        if (fs.size() < 2) {
-          closed = false;
-          continue;
-        }
-        const int g = fs[0] == f ? fs[1] : fs[0];
-        const int dir_f = direction(kept[f], a, b) * (flip[f] ? -1 : 1);
-        const int dir_g_raw = direction(kept[g], a, b);
-        // Consistent neighbours run the shared edge in opposite directions.
-        const int want = dir_g_raw == -dir_f ? 0 : 1;
-        if (flip[g] < 0) {
-          flip[g] = want;
-          comp.push_back(g);
-        } else if (flip[g] != want) {
-          fail(what,
-               "non-orientable surface (like a Möbius strip): the component containing face " +
-                   std::to_string(seed) + " cannot be oriented consistently across the edge " +
-                   vname(a) + " - " + vname(b));
-        }
-      }
-    }
-    int flips = 0;
-    for (int f : comp) flips += flip[f];
-    bool reverse_all = false;
-    if (closed) {
-      // Outward: positive signed volume (divergence theorem over the closed component).
-      double volume6 = 0;
-      for (int f : comp) {
-        const Face& t = kept[f];
-        const double s = points[t[0]].dot(points[t[1]].cross(points[t[2]]));
-        volume6 += flip[f] ? -s : s;
-      }
-      reverse_all = volume6 < 0;
-    } else {
-      // An open surface has no outside; keep the orientation most of its faces already have.
-      reverse_all = 2 * flips > static_cast<int>(comp.size());
-    }
-    for (int f : comp) {
-      if (reverse_all) flip[f] = 1 - flip[f];
-      if (flip[f]) {
-        std::swap(kept[f][1], kept[f][2]);
-        ++flipped_total;
-      }
-    }
+    const Component comp = propagate_orientation(seed, faces, edge_faces, flip, vs, what);
+    const bool reverse_all = reverse_component(comp, flip, faces, vs.points);
+    flipped_total += apply_flips(comp, reverse_all, flip, faces);
   }
   rep.flipped_faces = flipped_total;
   if (flipped_total > 0)
     rep.warnings.push_back("flipped " + plural(flipped_total, "face") +
                            " to a consistent orientation (outward for closed parts)");
+}
 
-  // 8. Half-edge mesh.
-  result.mesh = make_mesh(points, kept, what);
-
-  // 9. Working surfaces need a boundary.
-  if (options.require_open_surface && boundary_loop_count(result.mesh) == 0)
+/// Step 9: fails when a working surface is required and the mesh has no boundary loop.
+void check_open_surface(const Mesh& mesh, const MeshReadOptions& options, const std::string& what) {
+  if (options.require_open_surface && boundary_loop_count(mesh) == 0)
     fail(what,
          "the surface is closed (no boundary loop); bdm and spiral need an open working surface");
+}
+
+/// The shared validation/repair pipeline. `triangle_soup` forces the tolerance weld (STL); `prior`
+/// carries repairs already made by the reader (OpenMesh's own exact STL merge, dropped faces).
+MeshReadResult build(Soup soup, const std::string& what, const MeshReadOptions& options,
+                     bool triangle_soup, MeshRepairs prior) {
+  MeshReadResult result;
+  MeshRepairs& rep = result.repairs;
+  rep = std::move(prior);
+  const auto& pts = soup.points;
+
+  check_not_empty(soup, what);
+  check_polygon_indices(soup.polygons, static_cast<int>(pts.size()), what);
+  std::vector<Face> tris = fan_triangles(soup.polygons, rep);
+  const Bounds box = bounding_box(pts);
+  const Weld weld = weld_vertices(soup, box, options, triangle_soup, rep);
+  renumber_corners(tris, weld.remap);
+  std::vector<Face> faces = nondegenerate_unique_faces(tris, pts, box.diag_mm, rep, what);
+  Vertices vs = used_vertices(faces, pts, weld.welded, rep);
+  const EdgeFaces edge_faces = edge_faces_of(faces);
+  check_manifold_edges(faces, edge_faces, vs, what);
+  check_manifold_vertices(faces, edge_faces, vs, what);
+  orient_consistently(faces, edge_faces, vs, what, rep);
+  result.mesh = make_mesh(vs.points, faces, what);
+  check_open_surface(result.mesh, options, what);
+  result.source_vertex = std::move(vs.source);
   return result;
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------------------------
+// File reading: format by extension, pre-scan, OpenMesh's reader, then the check of one by the
+// other.
 
-MeshReadResult mesh_from_soup(std::vector<Vec3> points, std::vector<std::vector<int>> polygons,
-                              const std::string& what, const MeshReadOptions& options) {
-  MeshReadResult r = build(Soup{std::move(points), std::move(polygons)}, what, options, false, {});
-  r.format = "soup";
-  return r;
-}
-
-MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options) {
+/// The lower-case extension of a path; fails unless it is one of the supported mesh formats.
+std::string mesh_extension(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of("/\\");
   const std::string ext = (dot == std::string::npos || (slash != std::string::npos && dot < slash))
@@ -989,49 +1197,67 @@ MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options
   if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "off")
     fail(path, "unsupported file extension '" + (ext.empty() ? std::string() : "." + ext) +
                    "' (supported: .obj, .stl, .ply, .off)");
-  const std::string bytes = read_bytes(path);
+  return ext;
+}
 
+/// A file as its format's reader produced it, with what the pre-scan learned and prior repairs.
+struct ParsedFile {
   ScanInfo info;
   MeshRepairs prior;
   std::string format;
   Soup soup;
   bool triangle_soup = false;
+};
+
+/// Scans and reads an STL file, binary or ASCII, counting OpenMesh's own corner merges as welds.
+void read_stl(const std::string& path, const std::string& bytes, ParsedFile& in) {
+  in.triangle_soup = true;
+  // Evidence first: the exact binary size test beats a "solid" at the start of the header.
+  const bool exact_binary_size =
+      bytes.size() >= 84 &&
+      bytes.size() ==
+          84 + 50ull * read_u32_le(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
+  if (!exact_binary_size && looks_like_ascii_stl(bytes)) {
+    scan_stl_ascii(path, bytes, in.info);
+    in.format = "stl-ascii";
+    in.soup = openmesh_read(path, bytes, "stl", false);
+  } else {
+    const std::string patched = prepare_stl_binary(path, bytes, in.info, in.prior.warnings);
+    in.format = "stl-binary";
+    in.soup = openmesh_read(path, patched, "stl", true);
+  }
+  // OpenMesh's STL reader merges exactly equal corners itself; count those merges as welds.
+  in.prior.welded_vertices = static_cast<int>(std::max<long long>(
+      0, in.info.stl_vertex_records - static_cast<long long>(in.soup.points.size())));
+}
+
+/// The file's soup by its extension's pre-scan and reader.
+ParsedFile parse_file(const std::string& path, const std::string& ext, const std::string& bytes) {
+  ParsedFile in;
   if (ext == "obj") {
     if (bytes.find('\0') != std::string::npos)
       fail(path, "binary data (a NUL byte at offset " + std::to_string(bytes.find('\0')) +
                      ") in a text OBJ file");
-    info = scan_obj(path, bytes);
-    format = "obj";
-    soup = openmesh_read(path, bytes, "obj", false);
+    in.info = scan_obj(path, bytes);
+    in.format = "obj";
+    in.soup = openmesh_read(path, bytes, "obj", false);
   } else if (ext == "off") {
-    const std::string canon = scan_off(path, bytes, info);
-    format = "off";
-    soup = openmesh_read(path, canon, "off", false);
+    const std::string canon = scan_off(path, bytes, in.info);
+    in.format = "off";
+    in.soup = openmesh_read(path, canon, "off", false);
   } else if (ext == "ply") {
-    scan_ply(path, bytes, info);
-    format = "ply";
-    soup = openmesh_read(path, bytes, "ply", false);
+    scan_ply(path, bytes, in.info);
+    in.format = "ply";
+    in.soup = openmesh_read(path, bytes, "ply", false);
   } else {
-    triangle_soup = true;
-    // Evidence first: the exact binary size test beats a "solid" at the start of the header.
-    const bool exact_binary_size =
-        bytes.size() >= 84 &&
-        bytes.size() ==
-            84 + 50ull * read_u32_le(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
-    if (!exact_binary_size && looks_like_ascii_stl(bytes)) {
-      scan_stl_ascii(path, bytes, info);
-      format = "stl-ascii";
-      soup = openmesh_read(path, bytes, "stl", false);
-    } else {
-      const std::string patched = prepare_stl_binary(path, bytes, info, prior.warnings);
-      format = "stl-binary";
-      soup = openmesh_read(path, patched, "stl", true);
-    }
-    // OpenMesh's STL reader merges exactly equal corners itself; count those merges as welds.
-    prior.welded_vertices = static_cast<int>(std::max<long long>(
-        0, info.stl_vertex_records - static_cast<long long>(soup.points.size())));
+    read_stl(path, bytes, in);
   }
+  return in;
+}
 
+/// Checks the reader's soup against the pre-scan; takes the exact coordinates, counts lost faces.
+void reconcile_with_scan(const std::string& path, const ScanInfo& info, Soup& soup,
+                         MeshRepairs& prior) {
   // The reader must have seen what the scan saw; otherwise it failed silently somewhere.
   if (!info.exact_points.empty()) {
     if (info.exact_points.size() != soup.points.size())
@@ -1049,9 +1275,25 @@ MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options
   }
   for (size_t v = 0; v < soup.points.size(); ++v)
     check_point(path, "vertex " + std::to_string(v), soup.points[v]);
+}
 
-  MeshReadResult r = build(std::move(soup), path, options, triangle_soup, std::move(prior));
-  r.format = format;
+}  // namespace
+
+MeshReadResult mesh_from_soup(std::vector<Vec3> points, std::vector<std::vector<int>> polygons,
+                              const std::string& what, const MeshReadOptions& options) {
+  MeshReadResult r = build(Soup{std::move(points), std::move(polygons)}, what, options, false, {});
+  r.format = "soup";
+  return r;
+}
+
+MeshReadResult read_mesh(const std::string& path, const MeshReadOptions& options) {
+  const std::string ext = mesh_extension(path);
+  const std::string bytes = read_bytes(path);
+  ParsedFile in = parse_file(path, ext, bytes);
+  reconcile_with_scan(path, in.info, in.soup, in.prior);
+  MeshReadResult r =
+      build(std::move(in.soup), path, options, in.triangle_soup, std::move(in.prior));
+  r.format = in.format;
   return r;
 }
 
