@@ -354,7 +354,8 @@ ChannelTubesOptions channel_tubes_options(const Job& job, const PartDesign& d,
   o.legs.bend_radius_mm = bend_radius_mm(o.tube);
   // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
   // free-form one a short straight.
-  o.via_mm = o.tube.process == BendProcess::kRotaryDraw ? job.clamp() : 0.25 * o.legs.bend_radius_mm;
+  o.via_mm =
+      o.tube.process == BendProcess::kRotaryDraw ? job.clamp() : 0.25 * o.legs.bend_radius_mm;
   o.draw = part_options.halves.draw.normalized();
   o.part = &part;
   o.zones = part_options.keep_outs;
