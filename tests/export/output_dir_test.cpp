@@ -62,24 +62,43 @@ TEST(OutputDir, CommitPutsTheFilesInPlace) {
     staged.commit();
     EXPECT_FALSE(fs::exists(staged.path()));
   }
-  EXPECT_EQ(entries(out), (std::vector<std::string>{"axes.csv", "report.json"}));
+  EXPECT_EQ(entries(out), (std::vector<std::string>{kManifest, "axes.csv", "report.json"}));
   EXPECT_EQ(read(out / "axes.csv"), "channel,point,x,y,z\n");
   EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});  // no staging or old folder left
+  // The manifest lists what was written.
+  const std::string manifest = read(out / kManifest);
+  EXPECT_NE(manifest.find("axes.csv\n"), std::string::npos);
+  EXPECT_NE(manifest.find("report.json\n"), std::string::npos);
 }
 
-TEST(OutputDir, CommitReplacesAnOlderResultWhole) {
+TEST(OutputDir, CommitReplacesItsOwnFilesAndKeepsTheUsers) {
   const fs::path dir = scratch(), out = dir / "out";
-  fs::create_directories(out);
-  write(out / "stale.csv", "old");
-  write(out / "axes.csv", "old");
+  {
+    StagedDirectory first(out, {});
+    write_file(first.file("stale.csv"), "old");
+    write_file(first.file("axes.csv"), "old");
+    first.commit();
+  }
+  write(out / "notes.txt", "the user's");
   {
     StagedDirectory staged(out, {});
     write_file(staged.file("axes.csv"), "new");
     staged.commit();
   }
-  EXPECT_EQ(entries(out), std::vector<std::string>{"axes.csv"});
+  // Its own files of the earlier run replaced (the one not written again removed), the user's kept.
+  EXPECT_EQ(entries(out), (std::vector<std::string>{kManifest, "axes.csv", "notes.txt"}));
   EXPECT_EQ(read(out / "axes.csv"), "new");
+  EXPECT_EQ(read(out / "notes.txt"), "the user's");
   EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});
+}
+
+TEST(OutputDir, RefusesANonEmptyDirectoryItDidNotWrite) {
+  const fs::path dir = scratch(), out = dir / "out";
+  fs::create_directories(out);
+  write(out / "part.step", "the user's CAD file");
+  EXPECT_THROW(StagedDirectory(out, {}), InputError);
+  EXPECT_EQ(entries(out), std::vector<std::string>{"part.step"});
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});  // nothing staged
 }
 
 TEST(OutputDir, WithoutCommitNothingIsLeftAndTheOldResultStays) {
@@ -89,8 +108,11 @@ TEST(OutputDir, WithoutCommitNothingIsLeftAndTheOldResultStays) {
     write_file(staged.file("axes.csv"), "half");
   }  // a failed run: destroyed without commit
   EXPECT_TRUE(entries(dir).empty());
-  fs::create_directories(out);
-  write(out / "axes.csv", "previous");
+  {
+    StagedDirectory earlier(out, {});
+    write_file(earlier.file("axes.csv"), "previous");
+    earlier.commit();
+  }
   {
     StagedDirectory staged(out, {});
     write_file(staged.file("axes.csv"), "half");
@@ -141,14 +163,11 @@ TEST(OutputDir, AcceptsAnInputBesideTheOutDirWhoseNameStartsTheSame) {
   EXPECT_NO_THROW(StagedDirectory(out, {dir / "outside" / "part.stl", dir / "part.stl", ""}));
 }
 
-TEST(OutputDir, CommitRefusesToReplaceAFile) {
+TEST(OutputDir, RefusesAnOutDirThatIsAFile) {
+  // A user mistake, found before any work: an input error, and the file untouched.
   const fs::path dir = scratch(), out = dir / "out";
   write(out, "a file, not a directory");
-  {
-    StagedDirectory staged(out, {});
-    write_file(staged.file("x.csv"), "x");
-    EXPECT_THROW(staged.commit(), ExportError);
-  }
+  EXPECT_THROW(StagedDirectory(out, {}), InputError);
   EXPECT_EQ(read(out), "a file, not a directory");
   EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});
 }
@@ -156,7 +175,8 @@ TEST(OutputDir, CommitRefusesToReplaceAFile) {
 TEST(OutputDir, RefusesAnOutDirBelowAFile) {
   const fs::path dir = scratch();
   write(dir / "file", "x");
-  EXPECT_THROW(StagedDirectory(dir / "file" / "out", {}), ExportError);
+  EXPECT_THROW(StagedDirectory(dir / "file" / "out", {}), InputError);
+  EXPECT_EQ(read(dir / "file"), "x");
 }
 
 // ---- Single files -------------------------------------------------------------------------------
@@ -184,14 +204,14 @@ TEST(OutputDir, WriteFileAtomicallyRefusesToOverwriteAnInput) {
 
 TEST(OutputDir, AFailedWriteLeavesNoPartialFile) {
   const fs::path dir = scratch();
-  // The destination is a directory: the temporary is written, the rename fails.
+  // The destination is a directory: refused as the user's mistake before anything is written.
   fs::create_directories(dir / "taken");
-  EXPECT_THROW(write_file_atomically(dir / "taken", "x", {}), ExportError);
+  EXPECT_THROW(write_file_atomically(dir / "taken", "x", {}), InputError);
   EXPECT_EQ(entries(dir), std::vector<std::string>{"taken"});
   EXPECT_TRUE(entries(dir / "taken").empty());
   // Below a regular file nothing can be written at all.
   write(dir / "file", "keep");
-  EXPECT_THROW(write_file_atomically(dir / "file" / "x.csv", "x", {}), ExportError);
+  EXPECT_ANY_THROW(write_file_atomically(dir / "file" / "x.csv", "x", {}));
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"file", "taken"}));
   EXPECT_EQ(read(dir / "file"), "keep");
 }
