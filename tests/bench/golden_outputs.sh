@@ -38,7 +38,9 @@ for entry in "${runs[@]}"; do
   name=${entry%%|*}
   cmd=${entry#*|}
   status=0
-  (cd "$tmp" && $exe $cmd --out "$tmp/$name" --quiet >"$tmp/$name.stdout" 2>"$tmp/$name.stderr") || status=$?
+  # Not --quiet: the warnings and failed-check lines on stderr are compared too (progress lines
+  # appear only on a terminal).
+  (cd "$tmp" && $exe $cmd --out "$tmp/$name" >"$tmp/$name.stdout" 2>"$tmp/$name.stderr") || status=$?
   mkdir -p "$dest/$name"
   echo "$status" >"$dest/$name/exit_status"
   cp "$tmp/$name.stdout" "$dest/$name/stdout"
