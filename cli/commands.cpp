@@ -130,7 +130,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   SurfacePipelineOptions o;
   o.refine = f.refine;
   o.spiral.pitch_mm = f.pitch_mm;
-  if (f.margin_mm >= 0) o.spiral.margin_mm = f.margin_mm;  // else W / 2
+  o.spiral.margin_mm = f.margin_mm;
   o.spiral.bend_radius_mm = f.min_radius_mm;
   o.pattern = pattern_of(f.pattern);
   o.linking = linking_of(f.linking);
@@ -149,8 +149,8 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   ri.surface = f.surface;
   ri.inputs = {{"surface", f.surface},
                {"pitch_mm", f.pitch_mm},
-               {"margin_mm", f.margin_mm < 0 ? 0.5 * f.pitch_mm : f.margin_mm},
-               {"margin_from", f.margin_mm < 0 ? "default: pitch / 2" : "given"},
+               {"margin_mm", o.spiral.margin()},
+               {"margin_from", f.margin_mm ? "given" : "default: pitch / 2"},
                {"pattern", f.pattern},
                {"linking", f.linking},
                {"min_radius_mm", f.min_radius_mm},
@@ -533,15 +533,15 @@ Job bend_job(const BendFlags& f) {
     field = value;
     job.given[key] = name;
   };
-  if (f.od_mm > 0) flag("tube.od", "--od", job.tube_od_mm, f.od_mm);
-  if (f.wall_mm > 0) flag("tube.wall", "--wall", job.tube_wall_mm, f.wall_mm);
-  if (f.min_clr_mm > 0) flag("bender.min_clr", "--min-clr", job.min_clr_mm, f.min_clr_mm);
-  if (f.tolerance_mm > 0) flag("bender.tolerance", "--tolerance", job.tolerance_mm, f.tolerance_mm);
-  if (f.min_straight_mm >= 0)
-    flag("bender.min_straight", "--min-straight", job.min_straight_mm, f.min_straight_mm);
+  if (f.od_mm) flag("tube.od", "--od", job.tube_od_mm, *f.od_mm);
+  if (f.wall_mm) flag("tube.wall", "--wall", job.tube_wall_mm, *f.wall_mm);
+  if (f.min_clr_mm) flag("bender.min_clr", "--min-clr", job.min_clr_mm, *f.min_clr_mm);
+  if (f.tolerance_mm) flag("bender.tolerance", "--tolerance", job.tolerance_mm, *f.tolerance_mm);
+  if (f.min_straight_mm)
+    flag("bender.min_straight", "--min-straight", job.min_straight_mm, *f.min_straight_mm);
   if (!f.process.empty()) flag("bender.process", "--process", job.bender_process, f.process);
   if (!f.dies.empty()) flag("bender.dies", "--die", job.dies_mm, f.dies);
-  if (f.clamp_mm >= 0) flag("bender.clamp", "--clamp", job.clamp_mm, f.clamp_mm);
+  if (f.clamp_mm) flag("bender.clamp", "--clamp", job.clamp_mm, *f.clamp_mm);
   check_job(job);
   echo_job(job);
   return job;

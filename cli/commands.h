@@ -3,6 +3,7 @@
 /// The subcommands of `spiralcool`: each reads its inputs, calls the pipeline, writes its outputs
 /// all-or-nothing and returns the exit status of the contract (0 done, 1 a check failed).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct SpiralFlags {
   std::string surface;
   std::string out;
   double pitch_mm = 0;
-  double margin_mm = -1;  // negative: W / 2
+  std::optional<double> margin_mm;  ///< none: W / 2
   std::string pattern = "spiral";
   std::string linking = "best";
   double min_radius_mm = 0;
@@ -40,10 +41,11 @@ struct BendFlags {
   std::string axes;  ///< axes.csv
   std::string out;
   std::string job;  ///< optional: its [tube] and [bender]
-  double od_mm = -1, wall_mm = -1, min_clr_mm = -1, tolerance_mm = -1, min_straight_mm = -1;
+  /// Each over the job's value when given.
+  std::optional<double> od_mm, wall_mm, min_clr_mm, tolerance_mm, min_straight_mm;
   std::string process;       ///< "freeform" or "rotary-draw"; empty: the job's
   std::vector<double> dies;  ///< rotary-draw die radii; empty: the job's
-  double clamp_mm = -1;
+  std::optional<double> clamp_mm;
 };
 
 int run_bdm(const BdmFlags& flags, const CommonFlags& common);

@@ -32,6 +32,14 @@ CLI::Validator length_mm(bool zero_allowed) {
       },
       zero_allowed ? "MM>=0" : "MM>0");
 }
+/// A length flag that may be left out: `target` holds it only when given (no sentinel value).
+CLI::Option* add_length(CLI::App* cmd, const std::string& name, std::optional<double>& target,
+                        const std::string& help, bool zero_allowed) {
+  return cmd
+      ->add_option_function<double>(
+          name, [&target](const double& v) { target = v; }, help)
+      ->check(length_mm(zero_allowed));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,10 +74,8 @@ int main(int argc, char** argv) {
       ->check(length_mm(false));
   sp_cmd->add_option("--out", sp.out, "output directory (axes.csv, regions.csv, report.json)")
       ->required();
-  sp_cmd
-      ->add_option("--margin", sp.margin_mm,
-                   "m: boundary distance of the outermost turn, mm (default W/2)")
-      ->check(length_mm(true));
+  add_length(sp_cmd, "--margin", sp.margin_mm,
+             "m: boundary distance of the outermost turn, mm (default W/2)", true);
   sp_cmd->add_option("--pattern", sp.pattern, "spiral | fermat")->capture_default_str();
   sp_cmd
       ->add_option("--linking", sp.linking,
@@ -103,22 +109,20 @@ int main(int argc, char** argv) {
   bend_cmd->add_option("--out", bend.out, "output directory (tube tables, report.json)")
       ->required();
   bend_cmd->add_option("--job", bend.job, "job file: its [tube] and [bender] sections");
-  bend_cmd->add_option("--od", bend.od_mm, "tube outer diameter, mm")->check(length_mm(false));
-  bend_cmd->add_option("--wall", bend.wall_mm, "tube wall, mm")->check(length_mm(false));
-  bend_cmd
-      ->add_option("--min-clr", bend.min_clr_mm, "smallest centre-line radius, mm (default 3 x OD)")
-      ->check(length_mm(false));
-  bend_cmd->add_option("--tolerance", bend.tolerance_mm, "centre line within this of the axis, mm")
-      ->check(length_mm(false));
-  bend_cmd
-      ->add_option("--min-straight", bend.min_straight_mm, "shortest straight between bends, mm")
-      ->check(length_mm(true));
+  add_length(bend_cmd, "--od", bend.od_mm, "tube outer diameter, mm", false);
+  add_length(bend_cmd, "--wall", bend.wall_mm, "tube wall, mm", false);
+  add_length(bend_cmd, "--min-clr", bend.min_clr_mm,
+             "smallest centre-line radius, mm (default 3 x OD)", false);
+  add_length(bend_cmd, "--tolerance", bend.tolerance_mm, "centre line within this of the axis, mm",
+             false);
+  add_length(bend_cmd, "--min-straight", bend.min_straight_mm,
+             "shortest straight between bends, mm", true);
   bend_cmd->add_option("--process", bend.process, "freeform (default) or rotary-draw")
       ->check(CLI::IsMember({"freeform", "rotary-draw"}));
   bend_cmd->add_option("--die", bend.dies, "rotary-draw die radius, mm (repeat for several)")
       ->check(length_mm(false));
-  bend_cmd->add_option("--clamp", bend.clamp_mm, "rotary-draw clamp length, mm (default 3 x OD)")
-      ->check(length_mm(true));
+  add_length(bend_cmd, "--clamp", bend.clamp_mm, "rotary-draw clamp length, mm (default 3 x OD)",
+             true);
   bend_cmd->add_flag("-q,--quiet", common.quiet, "print nothing but errors");
 
   try {
