@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/geometry.h"
 
 namespace spiralcool {
@@ -56,10 +57,9 @@ TubePath split_large_bends(const TubePath& path, double max_angle_deg) {
 
 namespace {
 
+/// Numbers in the alternatives' one-line texts: four significant digits.
 std::string mm(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+  return short_number(v, 4);
 }
 
 }  // namespace

@@ -9,9 +9,10 @@
 
 namespace spiralcool {
 
-inline std::string short_number(double v) {
+/// `digits` significant digits (6 for messages; the report's one-line texts use fewer).
+inline std::string short_number(double v, int digits = 6) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
 }
 
