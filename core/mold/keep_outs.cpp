@@ -13,9 +13,19 @@ double distance_to_keep_out(const KeepOut& z, const Vec3& p) {
     const Vec3 d = (z.lo - p).cwiseMax(p - z.hi).cwiseMax(0.0);
     return d.norm();
   }
+  // The cylinder round the half-line is closed by a flat disk at `at` (where the pin meets the
+  // part), not a ball: the zone does not reach past the part's face into the other half.
   const Vec3 u = z.direction.normalized();
-  const double t = std::max(0.0, (p - z.at).dot(u));  // the half-line starts at `at`
-  return std::max(0.0, (p - (z.at + t * u)).norm() - 0.5 * z.diameter_mm);
+  const double t = (p - z.at).dot(u);
+  const double radial = std::max(0.0, (p - z.at - t * u).norm() - 0.5 * z.diameter_mm);
+  const double behind = std::max(0.0, -t);
+  return std::hypot(radial, behind);
+}
+
+bool keep_out_in_half(const KeepOut& z, const Vec3& draw, int side) {
+  if (z.kind == KeepOut::Kind::kBox) return true;
+  const double along = z.direction.dot(draw);
+  return along == 0.0 || (along > 0) == (side > 0);
 }
 
 KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,

@@ -34,8 +34,14 @@ struct KeepOutCut {
   std::vector<int> faces_per_zone;  ///< faces each zone removed (a face may count for several)
 };
 
-/// Distance (mm) from p to the zone itself (0 inside), without clearance.
+/// Distance (mm) from p to the zone itself (0 inside), without clearance. A cylinder ends in a
+/// flat disk at `at`.
 double distance_to_keep_out(const KeepOut& zone, const Vec3& p);
+
+/// Whether the zone belongs in the mould half on the `side` of the parting plane (+1: along the
+/// draw direction, the cavity; −1: the core): a cylinder runs into the half its direction points
+/// into (both when it lies in the parting plane), a box cuts both.
+bool keep_out_in_half(const KeepOut& zone, const Vec3& draw, int side);
 
 /// Cuts the zones out of the surface; tube_radius_mm is the tube's outer radius.
 /// \throw InputError for a cylinder with a zero direction or a non-positive diameter, or a box

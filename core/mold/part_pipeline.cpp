@@ -91,8 +91,13 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   std::vector<WorkingSurface> candidates;
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
-    if (!o.keep_outs.empty()) {
-      KeepOutCut cut = cut_keep_outs(half->mesh, o.keep_outs, o.tube_radius_mm);
+    // An ejector pin runs into one half only: the core, for the usual direction −draw.
+    std::vector<KeepOut> zones;
+    const int side = half == &d.halves.cavity ? 1 : -1;
+    for (const KeepOut& z : o.keep_outs)
+      if (keep_out_in_half(z, o.halves.draw, side)) zones.push_back(z);
+    if (!zones.empty()) {
+      KeepOutCut cut = cut_keep_outs(half->mesh, zones, o.tube_radius_mm);
       d.keep_out_faces += cut.removed_faces;
       d.keep_out_area_mm2 += cut.removed_area_mm2;
       half->mesh = std::move(cut.mesh);

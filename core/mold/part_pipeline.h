@@ -31,7 +31,7 @@ struct PartPipelineOptions {
   SurfacePipelineOptions surface;  ///< pattern, linking, margin, min radius (pitch from the rules)
   /// Mould block margin round the part (mm), used when halves.block is not given.
   double block_margin_mm = 40.0;
-  std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones, cut out of both halves
+  std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones (keep_out_in_half: which half)
   double tube_radius_mm = 6.0;     ///< outer radius of the tube (OD / 2)
 };
 

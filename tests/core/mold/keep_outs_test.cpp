@@ -40,8 +40,9 @@ TEST(KeepOuts, BoxAndCylinderLeaveNoPointWithinTheirReach) {
   EXPECT_EQ(distance_to_keep_out(box, Vec3(50, 100, 0)), 0.0);
   EXPECT_NEAR(distance_to_keep_out(box, Vec3(80, 100, 0)), 10.0, 1e-12);
   EXPECT_NEAR(distance_to_keep_out(cyl, Vec3(170, 150, 20)), 15.0, 1e-12);
-  // The half-line starts at `at`: below it, distance is to that end.
-  EXPECT_NEAR(distance_to_keep_out(cyl, Vec3(150, 150, -8)), 3.0, 1e-12);
+  // The half-line starts at `at`, where the cylinder ends in a flat disk: below it on the axis,
+  // the distance is to that disk.
+  EXPECT_NEAR(distance_to_keep_out(cyl, Vec3(150, 150, -8)), 8.0, 1e-12);
 }
 
 TEST(KeepOuts, BadZonesAreRefused) {
@@ -60,4 +61,25 @@ TEST(KeepOuts, BadZonesAreRefused) {
   b.lo = Vec3(10, 10, 10);
   b.hi = Vec3(5, 20, 20);
   EXPECT_THROW(cut_keep_outs(plate, {b}, 6), InputError);
+}
+
+TEST(KeepOuts, APinEndsInAFlatDiskAndRunsIntoOneHalf) {
+  KeepOut pin;
+  pin.at = Vec3(0, 0, 10);
+  pin.direction = Vec3(0, 0, -2);  // into the core, need not be unit
+  pin.diameter_mm = 6;
+  // Beside the pin: radial distance to its surface.
+  EXPECT_NEAR(distance_to_keep_out(pin, Vec3(10, 0, 0)), 7.0, 1e-12);
+  // Straight above its end: the distance to the disk, not to a ball round `at`.
+  EXPECT_NEAR(distance_to_keep_out(pin, Vec3(2, 0, 15)), 5.0, 1e-12);
+  // Above and beside: to the disk's rim.
+  EXPECT_NEAR(distance_to_keep_out(pin, Vec3(7, 0, 13)), 5.0, 1e-12);
+  const Vec3 draw = Vec3::UnitZ();
+  EXPECT_TRUE(keep_out_in_half(pin, draw, -1));
+  EXPECT_FALSE(keep_out_in_half(pin, draw, +1));
+  pin.direction = Vec3(1, 0, 0);  // in the parting plane: both halves
+  EXPECT_TRUE(keep_out_in_half(pin, draw, -1) && keep_out_in_half(pin, draw, +1));
+  KeepOut box;
+  box.kind = KeepOut::Kind::kBox;
+  EXPECT_TRUE(keep_out_in_half(box, draw, +1) && keep_out_in_half(box, draw, -1));
 }

@@ -84,12 +84,25 @@ TEST(PartPipeline, ChannelsKeepClearOfEjectorPins) {
   o.keep_outs = {pin, pin2};
   const PartDesign d = design_part(helmet(), o);
   EXPECT_GT(d.keep_out_faces, 0);
-  for (const auto& c : d.channels)
+  // The pins run into the core (direction −draw) and end on the part: they cut the core's surface
+  // only; the cavity's lies beyond the part, where no pin reaches.
+  o.keep_outs.clear();
+  const PartDesign without = design_part(helmet(), o);
+  auto cavity_faces = [](const PartDesign& p) {
+    size_t n = 0;
+    for (const auto& s : p.surfaces) n += s.half == "cavity" ? s.mesh.n_faces() : 0;
+    return n;
+  };
+  EXPECT_EQ(cavity_faces(d), cavity_faces(without));
+  o.keep_outs = {pin, pin2};
+  for (const auto& c : d.channels) {
+    if (c.id.rfind("core", 0) != 0) continue;
+    // distance_to_keep_out is measured from the pin's surface: the axis must stay clearance + tube
+    // radius beyond it.
     for (const Vec3& p : c.points)
       for (const KeepOut& z : o.keep_outs)
-        // distance_to_keep_out is measured from the pin's surface: the axis must stay clearance
-        // + tube radius beyond it.
         ASSERT_GE(distance_to_keep_out(z, p), z.clearance_mm + o.tube_radius_mm) << c.id;
+  }
 }
 
 TEST(PartPipeline, BadPartsAndSettingsAreRefused) {
