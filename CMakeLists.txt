@@ -45,6 +45,9 @@ get_filename_component(SPIRALCOOL_OPENVDB_MODULE_DIR "${SPIRALCOOL_FIND_OPENVDB}
 list(APPEND CMAKE_MODULE_PATH "${SPIRALCOOL_OPENVDB_MODULE_DIR}")
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
+# COIN-OR CLP: the linear programs of the standoff lift (core/surface/axis_fairing.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 # OpenCASCADE's config checks the exact version: ask without one, then check the minor.
 find_package(OpenCASCADE REQUIRED NO_MODULE)
 if(OpenCASCADE_MAJOR_VERSION LESS 7 OR (OpenCASCADE_MAJOR_VERSION EQUAL 7 AND OpenCASCADE_MINOR_VERSION LESS 6))

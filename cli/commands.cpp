@@ -317,6 +317,7 @@ PartPipelineOptions part_options(const Job& job) {
   o.surface.pattern = pattern_of(job.pattern);
   o.surface.linking = linking_of(job.linking);
   o.surface.spiral.margin_mm = job.margin_mm;
+  o.max_standoff_mm = job.max_standoff_mm;
   // No turn tighter than the bender can bend.
   o.surface.spiral.bend_radius_mm = std::max(job.min_radius_mm, bend_radius_mm(tube_options(job)));
   o.surface.min_turn_gap_mm = job.tube_od_mm + job.min_tube_gap_mm;

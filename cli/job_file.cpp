@@ -234,6 +234,10 @@ const std::vector<Key<Job>>& job_keys() {
                   "share taken off the diffusion depth for an auto depth"),
       number<Job>("channel", "max_pitch", &Job::max_pitch_bores, 3, kPositive,
                   "largest auto pitch, in bores"),
+      number<Job>("channel", "max_standoff", &Job::max_standoff_mm, "auto", kNonNegative,
+                  "how far a tube may leave the working surface outward (away from the part) "
+                  "where the surface bends tighter than the bender, mm; auto: half the bend "
+                  "radius; 0: never"),
       number<Job>("channel", "min_radius", &Job::min_radius_mm, 0, kNonNegative,
                   "no turn tighter than this, mm (the bender's radius applies anyway)"),
       word<Job>("channel", "pattern", &Job::pattern, "spiral", {"spiral", "fermat"},

@@ -56,6 +56,7 @@ struct Job {
   // [channel]
   double bore_mm;
   std::optional<double> depth_mm, pitch_mm, margin_mm;  ///< none: "auto"
+  std::optional<double> max_standoff_mm;                ///< none: "auto", half the bend radius
   double max_delta_t, depth_reduction, max_pitch_bores;
   std::string pattern, linking;
   double min_radius_mm;

@@ -59,6 +59,6 @@ add_library(spiralcool_core STATIC
 )
 target_include_directories(spiralcool_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_core PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE OpenVDB::openvdb TBB::tbb nanoflann::nanoflann)
+  PRIVATE OpenVDB::openvdb TBB::tbb nanoflann::nanoflann PkgConfig::CLP)
 target_compile_definitions(spiralcool_core PUBLIC _USE_MATH_DEFINES)
 target_compile_options(spiralcool_core PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -110,7 +110,13 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"length_with_neighbouring_turn", num(c.neighbour_share)},
                         {"min_self_distance_mm", num(c.min_self_distance_mm)},
                         {"tightest_radius_mm", num(c.tightest_radius_mm)},
-                        {"turn_gap_mm", num(c.turn_gap_mm)}});
+                        {"turn_gap_mm", num(c.turn_gap_mm)},
+                        {"standoff",
+                         {{"max_mm", num(c.max_standoff_mm)},
+                          {"length_mm", num(c.standoff_length_mm)},
+                          {"at",
+                           {num(c.max_standoff_at.x()), num(c.max_standoff_at.y()),
+                            num(c.max_standoff_at.z())}}}}});
     if (c.faired)
       channels.back()["fairing"] = {{"max_shift_mm", num(c.fairing_shift_mm)},
                                     {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},
@@ -207,7 +213,10 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
       {"l_a_mm", num(dr.l_a_mm)},
       {"l_b_mm", num(dr.l_b_mm)},
       {"margin_mm", num(margin)},
-      {"margin_from", job["channel"]["margin"].is_number() ? "given" : "default: pitch / 2"}};
+      {"margin_from", job["channel"]["margin"].is_number() ? "given" : "default: pitch / 2"},
+      {"max_standoff_mm", num(d.max_standoff_mm)},
+      {"max_standoff_from",
+       job["channel"]["max_standoff"].is_number() ? "given" : "default: bend radius / 2"}};
   r["part"] = {{"source", part_source},
                {"vertices", part.n_vertices()},
                {"faces", part.n_faces()},

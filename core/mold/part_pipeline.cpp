@@ -2,8 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <limits>
+
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/mesh/closest_point.h"
 #include "core/mesh/submesh.h"
 #include "core/stage_timer.h"
 #include "core/union_find.h"
@@ -11,6 +14,10 @@
 namespace spiralcool {
 
 namespace {
+
+/// Default room to stand off, in bend radii: a 90° corner, the sharpest a part usually has, needs
+/// (√2 − 1) R ≈ 0.41 R across a crease and less over a convex edge (docs/standoff.md).
+constexpr double kStandoffRadii = 0.5;
 
 /// The connected pieces of a mesh (across edges), largest first, each as a mesh of its own.
 std::vector<Mesh> pieces_of(const Mesh& m) {
@@ -88,6 +95,13 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
 
   SurfacePipelineOptions so = o.surface;
   so.spiral.pitch_mm = W;
+  // Channels may stand off outward where the surface is too tight, never sink towards the part.
+  const ClosestPointQuery on_part(part);
+  d.max_standoff_mm = o.max_standoff_mm.value_or(kStandoffRadii * so.spiral.bend_radius_mm);
+  if (!(d.max_standoff_mm >= 0))
+    throw InputError("max_standoff " + short_number(d.max_standoff_mm) + " mm: must be >= 0");
+  so.standoff.max_mm = d.max_standoff_mm;
+  so.standoff.tolerance_mm = o.standoff_tolerance_voxels * oo.voxel_mm;
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   std::vector<WorkingSurface> candidates;
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
@@ -133,6 +147,18 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
     // surface's own checks and outcomes are renamed with them.
     std::map<std::string, std::string> rename;
     for (ChannelAxis& c : s.design.channels) {
+      // Standoff goes outward only: no axis point nearer the part than l_m, but for the offset
+      // mesh's own accuracy.
+      double nearest = std::numeric_limits<double>::infinity();
+      Vec3 nearest_at = Vec3::Zero();
+      for (const Vec3& p : c.points) {
+        const double dist = on_part.closest(p).distance;
+        if (dist < nearest) nearest = dist, nearest_at = p;
+      }
+      s.design.checks.push_back(
+          Check::at_least("part_distance_mm", nearest, lm - so.standoff.tolerance_mm)
+              .on(c.id)
+              .near(nearest_at, "part"));
       const std::string id = s.half + "-" + std::to_string(++n);
       rename[c.id] = id;
       c.id = id;

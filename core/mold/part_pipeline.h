@@ -33,6 +33,12 @@ struct PartPipelineOptions {
   double block_margin_mm = 40.0;
   std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones (keep_out_in_half: which half)
   double tube_radius_mm = 6.0;     ///< outer radius of the tube (OD / 2)
+  /// How far a channel may leave its working surface outward, away from the part, where the
+  /// surface is tighter than the bender (mm); none: half the bend radius (see docs/standoff.md).
+  std::optional<double> max_standoff_mm;
+  /// How far inside the offset (towards the part) a channel point may lie: the offset mesh's own
+  /// accuracy, as a share of its voxel.
+  double standoff_tolerance_voxels = 0.1;
 };
 
 /// One connected working surface: a piece of a mould half, with its design.
@@ -45,7 +51,8 @@ struct WorkingSurface {
 
 struct PartDesign {
   DesignRules rules;
-  bool part_closed = true;  ///< closed (signed offset) or an open shell (unsigned)
+  double max_standoff_mm = 0;  ///< as used
+  bool part_closed = true;     ///< closed (signed offset) or an open shell (unsigned)
   double part_area_mm2 = 0;
   size_t offset_faces = 0;
   size_t offset_voxels = 0;

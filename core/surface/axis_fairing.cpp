@@ -1,5 +1,7 @@
 #include "core/surface/axis_fairing.h"
 
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
@@ -45,6 +47,146 @@ size_t scale_steps(double scale, double step) {
   return std::max<size_t>(1, static_cast<size_t>(std::lround(scale / step)));
 }
 
+/// Unit normals at the vertices, from the area-weighted normals of their faces (as the faces are
+/// oriented: away from the part on a working surface).
+std::vector<Vec3> vertex_normals(const Mesh& mesh) {
+  std::vector<Vec3> n(mesh.n_vertices(), Vec3::Zero());
+  for (auto f : mesh.faces()) {
+    const auto c = face_points(mesh, f);
+    const Vec3 area2 = (c[1] - c[0]).cross(c[2] - c[0]);
+    for (auto v : mesh.fv_range(f)) n[v.idx()] += area2;
+  }
+  for (Vec3& v : n)
+    if (v.norm() > 0) v.normalize();
+  return n;
+}
+
+/// The surface normal at a point of face f, interpolated from its corners (smooth across faces,
+/// so a lift along it does not jump from facet to facet).
+Vec3 normal_at(const Mesh& mesh, const std::vector<Vec3>& normals, int f, const Vec3& p) {
+  const auto fh = mesh.face_handle(f);
+  const Vec3 b = barycentric_in_face(mesh, fh, p);
+  Vec3 n = Vec3::Zero();
+  int c = 0;
+  for (auto v : mesh.fv_range(fh)) n += b[c++] * normals[v.idx()];
+  return n.norm() > 0 ? Vec3(n.normalized()) : n;
+}
+
+/// Cost of one unit (1/mm) of curvature beyond the bender's, against one mm of lift at one point:
+/// an infeasible window (not room enough to stand off) still gets the lift that comes nearest.
+constexpr double kCurvatureSlackCost = 1e6;
+/// A window reaches this many bend radii beyond the points that need lifting: room for the
+/// S-bends that take the tube off the surface and back.
+constexpr double kLiftWindowRadii = 3.0;
+/// Linear programs per lift: each takes the slope and height of the last into the curvature.
+constexpr int kLiftPasses = 4;
+/// The least share of the bender's curvature a point's lift is held to after corrections.
+constexpr double kMinAllowance = 0.5;
+
+/// The smallest lift (Σ h, a linear program) of the window [from, to), flat (h = 0 at two points)
+/// at an end that lies inside the axis, and
+/// lo ≤ h'' ≤ hi in between, 0 ≤ h ≤ max_mm; the curvature bounds are soft at kCurvatureSlackCost.
+void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, double step,
+                 double max_mm, size_t from, size_t to, bool flat_start, bool flat_end,
+                 std::vector<double>& h) {
+  const int nh = static_cast<int>(to - from);
+  const int rows = nh - 2;
+  if (rows <= 0) return;
+  // Columns: h (nh), then the slacks below and above each row.
+  const int cols = nh + 2 * rows;
+  std::vector<double> col_lo(cols, 0.0), col_hi(cols, COIN_DBL_MAX), cost(cols, 0.0);
+  for (int j = 0; j < nh; ++j) {
+    // Inside the axis the lift starts and ends flat on the surface: h = 0 at two points.
+    col_hi[j] = ((flat_start && j <= 1) || (flat_end && j >= nh - 2)) ? 0.0 : max_mm;
+    cost[j] = 1.0;
+  }
+  for (int j = nh; j < cols; ++j) cost[j] = kCurvatureSlackCost;
+  const double c = 1.0 / (step * step);
+  std::vector<int> row_index, col_index;
+  std::vector<double> value, row_lo(rows), row_hi(rows);
+  for (int r = 0; r < rows; ++r) {
+    const size_t i = from + static_cast<size_t>(r) + 1;
+    const int cs[5] = {r, r + 1, r + 2, nh + r, nh + rows + r};
+    const double vs[5] = {c, -2.0 * c, c, 1.0, -1.0};
+    for (int e = 0; e < 5; ++e) {
+      row_index.push_back(r);
+      col_index.push_back(cs[e]);
+      value.push_back(vs[e]);
+    }
+    row_lo[r] = std::isfinite(lo[i]) ? lo[i] : -COIN_DBL_MAX;
+    row_hi[r] = std::isfinite(hi[i]) ? hi[i] : COIN_DBL_MAX;
+  }
+  const CoinPackedMatrix matrix(false, row_index.data(), col_index.data(), value.data(),
+                                static_cast<CoinBigIndex>(value.size()));
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
+  lp.dual();
+  if (lp.status() != 0) return;  // no lift from this window
+  const double* x = lp.primalColumnSolution();
+  for (int j = 0; j < nh; ++j) h[from + static_cast<size_t>(j)] = std::clamp(x[j], 0.0, max_mm);
+}
+
+/// The lift h ∈ [0, max] of an on-surface curve b along its outward normals n that keeps its
+/// curvature within 1/radius: developed along the curve, the lifted curve bends in the normal
+/// plane by κ_n / (1 − κ_n h) + h'' (κ_n the surface's normal curvature along b, the first term
+/// that of the parallel curve at height h, taken at the `previous` lift), so
+/// |κ_n / (1 − κ_n h) + h''| ≤ c with c² = 1/radius² − κ_g² (κ_g: what the curve turns within
+/// the surface). Over a convex edge the smallest lift touches the offset at the edge's middle and
+/// rises either side, coming down in S-bends; across a crease it bridges the valley. Curvatures
+/// are measured over k points, as the radius is. Only windows round the points that need it are
+/// solved; h = 0 elsewhere.
+std::vector<double> lift_profile(const std::vector<Vec3>& b, const std::vector<Vec3>& n,
+                                 double step, size_t k, double radius, double max_mm,
+                                 const std::vector<double>& previous,
+                                 const std::vector<double>& allowance) {
+  const size_t m = b.size();
+  std::vector<double> h = previous;
+  if (m < 2 * k + 1) return std::vector<double>(m, 0.0);
+  const double L = step * static_cast<double>(k);
+  const double inf = std::numeric_limits<double>::infinity();
+  // The surface's bends along the curve, over k points as the radius is measured.
+  std::vector<double> kn(m, 0.0), c(m, 1.0 / radius);
+  for (size_t i = k; i + k < m; ++i) {
+    const Vec3 d2 = (b[i - k] - 2.0 * b[i] + b[i + k]) / (L * L);
+    kn[i] = d2.dot(n[i]);
+    c[i] = std::sqrt(std::max(0.0, 1.0 / (radius * radius) - (d2 - kn[i] * n[i]).squaredNorm()));
+  }
+  for (size_t i = 0; i < m; ++i) c[i] *= allowance[i];
+  for (size_t i = 0; i < k; ++i) {  // the ends bend as their nearest measured point
+    kn[i] = kn[k], c[i] = c[k];
+    kn[m - 1 - i] = kn[m - 1 - k], c[m - 1 - i] = c[m - 1 - k];
+  }
+  const size_t reach = static_cast<size_t>(std::ceil(kLiftWindowRadii * radius / step));
+  for (int pass = 0; pass < kLiftPasses; ++pass) {
+    // Developed along b, the lifted curve b + h n has the curvature
+    //   κ = (A² κ_n + A h'' + 2 κ_n h'²) / (A² + h'²)^(3/2),  A = 1 − κ_n h,
+    // linear in h'' once A and h' are taken from the last pass: bounds on h''.
+    std::vector<double> lo(m, -inf), hi(m, inf);
+    std::vector<size_t> needing;
+    for (size_t i = 1; i + 1 < m; ++i) {
+      const double slope = (h[i + 1] - h[i - 1]) / (2.0 * step);
+      const double A = std::max(0.1, 1.0 - kn[i] * h[i]);
+      const double D = std::pow(A * A + slope * slope, 1.5);
+      const double bend = A * A * kn[i] + 2.0 * kn[i] * slope * slope;
+      lo[i] = (-c[i] * D - bend) / A;
+      hi[i] = (c[i] * D - bend) / A;
+      if (lo[i] > 0 || hi[i] < 0) needing.push_back(i);
+    }
+    std::vector<double> next(m, 0.0);
+    for (size_t g = 0; g < needing.size();) {
+      size_t last = g;
+      while (last + 1 < needing.size() && needing[last + 1] - needing[last] <= 2 * reach) ++last;
+      const size_t from = needing[g] > reach ? needing[g] - reach : 0;
+      const size_t to = std::min(m, needing[last] + reach + 1);
+      lift_window(lo, hi, step, max_mm, from, to, from > 0, to < m, next);
+      g = last + 1;
+    }
+    h = std::move(next);
+  }
+  return h;
+}
+
 }  // namespace
 
 double tightest_radius(const std::vector<Vec3>& axis, double scale_mm) {
@@ -59,6 +201,7 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
                         const FairingOptions& o) {
   FairingResult out;
   out.points = axis;
+  out.standoff_mm.assign(axis.size(), 0.0);
   const double target = o.margin * o.bend_radius_mm;
   if (!(o.bend_radius_mm > 0) || axis.size() < 3) return out;
   std::vector<Vec3> a = resampled(axis, o.step_mm);
@@ -89,20 +232,69 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   std::vector<Vec3> p = a, unprojected = a;
   std::vector<int> face(n, -1);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  const bool stand_off = o.standoff.active();
+  const double max_length = o.max_length_radii * o.bend_radius_mm;
+  std::vector<Vec3> on_surface = a;      // the spline's points projected onto the surface
+  std::vector<double> standoff(n, 0.0);  // and how far each is lifted off it
+  const std::vector<Vec3> normals = stand_off ? vertex_normals(mesh) : std::vector<Vec3>();
+  // With room to stand off, what the surface itself holds too tight is lifted first; the
+  // smoothing then stiffens only where the curve turns too tightly within the surface.
+  std::vector<Vec3> up;
+  std::vector<double> allowance(n, 1.0);        // share of the bender's curvature the lift may use
+  std::vector<double> turn_in_surface(n, 0.0);  // |κ_g| of the on-surface curve, over k points
+  auto lift = [&]() {
+    up.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      if (face[i] < 0) face[i] = surface.closest(on_surface[i]).face;
+      up[i] = normal_at(mesh, normals, face[i], on_surface[i]);
+    }
+    standoff = lift_profile(on_surface, up, h, k, target, o.standoff.max_mm, standoff, allowance);
+    for (size_t i = 0; i < n; ++i) p[i] = on_surface[i] + standoff[i] * up[i];
+    const double L = h * static_cast<double>(k);
+    for (size_t i = k; i + k < n; ++i) {
+      const Vec3 d2 = (on_surface[i - k] - 2.0 * on_surface[i] + on_surface[i + k]) / (L * L);
+      turn_in_surface[i] = (d2 - d2.dot(up[i]) * up[i]).norm();
+    }
+    r = radii(p, k);
+    // The developed model is first order: where the lifted curve still measures tighter than
+    // aimed, the next lift allows it proportionally less curvature there.
+    for (size_t i = 0; i < n; ++i)
+      if (r[i] < target)
+        for (size_t j = i > k ? i - k : 0; j <= std::min(n - 1, i + k); ++j)
+          allowance[j] =
+              std::min(allowance[j], std::max(kMinAllowance, allowance[j] * r[i] / target));
+  };
+  if (stand_off) lift();
+  int lifts_alone = 0;     // iterations in a row that only lifted
+  bool lift_done = false;  // and no more of them helps
   for (out.iterations = 0; out.iterations < o.max_iterations; ++out.iterations) {
     // Stiffen around every point still too tight: the window reaches as far as that point's own
     // smoothing length (at least the measuring scale), so a corner's fillet can spread.
     std::vector<double> grown = length;
-    bool tight = false;
+    bool tight = false, grows = false;
     for (size_t i = 0; i < n; ++i) {
       if (r[i] >= target) continue;
       tight = true;
+      // Lifted, a point turns too tight within the surface only if its geodesic bend is — until
+      // the lift has done what it can: then whatever is still tight is smoothed too.
+      if (stand_off && !lift_done && turn_in_surface[i] * target < 1.0) continue;
+      grows = true;
       const size_t reach = k + static_cast<size_t>(std::ceil(length[i] / h));
       const size_t lo = i > reach ? i - reach : 0, hi = std::min(n - 1, i + reach);
       for (size_t j = lo; j <= hi; ++j) grown[j] = std::max(grown[j], 1.5 * length[i]);
     }
     if (!tight) break;
-    for (double& l : grown) l = std::min(l, o.max_length_radii * o.bend_radius_mm);
+    if (stand_off && !grows) {
+      // Only the lift can help: again, from its own last heights and slopes, a few times.
+      if (++lifts_alone > 3 * kLiftPasses) {
+        lift_done = true;
+        continue;
+      }
+      lift();
+      continue;
+    }
+    lifts_alone = 0;
+    for (double& l : grown) l = std::min(l, max_length);
     length = grown;
     Eigen::SparseMatrix<double> A = bend;
     Eigen::MatrixX3d rhs = data;
@@ -119,10 +311,14 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
       if (face[i] >= 0 && (q - unprojected[i]).norm() < 1e-9) continue;
       unprojected[i] = q;
       const auto hit = surface.closest(q);
-      p[i] = hit.point;
+      on_surface[i] = hit.point;
       face[i] = hit.face;
     }
-    r = radii(p, k);
+    p = on_surface;
+    if (stand_off)
+      lift();
+    else
+      r = radii(p, k);
   }
   out.changed = true;
   // Stretches still tighter than the bender can go are dropped: the axis keeps its longest
@@ -150,9 +346,12 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
     p = std::vector<Vec3>(p.begin() + best_from, p.begin() + best_to);
     r = std::vector<double>(r.begin() + best_from, r.begin() + best_to);
     face = std::vector<int>(face.begin() + best_from, face.begin() + best_to);
+    standoff = std::vector<double>(standoff.begin() + best_from, standoff.begin() + best_to);
+    on_surface = std::vector<Vec3>(on_surface.begin() + best_from, on_surface.begin() + best_to);
     a = std::vector<Vec3>(a.begin() + best_from, a.begin() + best_to);
   }
   out.tightest_radius_mm = *std::min_element(r.begin(), r.end());
+  out.standoff_mm = standoff;
   out.points = p;
   const size_t m = p.size();
   out.bdm.assign(m, 0.0);
@@ -162,9 +361,9 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
       out.max_shift_mm = shift;
       out.max_shift_at = p[i];
     }
-    if (face[i] < 0) face[i] = surface.closest(p[i]).face;
+    if (face[i] < 0) face[i] = surface.closest(on_surface[i]).face;
     const auto fh = mesh.face_handle(face[i]);
-    const Vec3 b = barycentric_in_face(mesh, fh, p[i]);
+    const Vec3 b = barycentric_in_face(mesh, fh, on_surface[i]);  // below a lifted point
     int c = 0;
     for (auto v : mesh.fv_range(fh)) out.bdm[i] += b[c++] * bdm[v.idx()];
   }

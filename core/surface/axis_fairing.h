@@ -16,6 +16,17 @@
 
 namespace spiralcool {
 
+/// Where an axis may leave its working surface: outward, away from the part, never towards it.
+/// The working surface is the part's offset, its faces facing away from the part (as the offset
+/// and the mould halves make them); a point may lie anywhere from tolerance_mm below it to max_mm
+/// above it, along its normal. Inactive (max_mm = 0), every point is put back on the surface — a
+/// surface handed over on its own says nothing of where its part lies.
+struct StandoffRoom {
+  double max_mm = 0;          ///< farthest a point may stand off outward
+  double tolerance_mm = 0.1;  ///< how far below the surface (towards the part) a point may be left
+  bool active() const { return max_mm > 0; }
+};
+
 struct FairingOptions {
   double bend_radius_mm =
       0;                    ///< no circle through points scale_mm apart tighter than this (0: off)
@@ -26,6 +37,7 @@ struct FairingOptions {
   /// Smoothing reaches at most this many min_radius along the axis: enough to round a U-turn,
   /// not so much that a whole spiral turn is pulled straight across its region.
   double max_length_radii = 1.2;
+  StandoffRoom standoff;
 };
 
 struct FairingResult {
@@ -43,6 +55,9 @@ struct FairingResult {
   bool cut = false;
   double cut_from_inlet_mm = 0;  ///< length of the laid axis dropped before the run
   double cut_length_mm = 0;      ///< and after it, at the outlet end
+  /// Per point: how far it lies outside the working surface, dist(point, part) − depth (0 on the
+  /// surface and without a standoff room).
+  std::vector<double> standoff_mm;
 };
 
 /// The tightest radius of the circle through points scale_mm either side along the polyline

@@ -62,6 +62,24 @@ ChannelAxis axis_from(const Result& r) {
   return c;
 }
 
+/// The standoff figures of an axis from its per-point distances off the surface.
+void measure_standoff(ChannelAxis& a) {
+  a.max_standoff_mm = 0;
+  a.standoff_length_mm = 0;
+  if (a.standoff_mm.size() != a.points.size()) {
+    a.standoff_mm.clear();
+    return;
+  }
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    if (a.standoff_mm[i] > a.max_standoff_mm) {
+      a.max_standoff_mm = a.standoff_mm[i];
+      a.max_standoff_at = a.points[i];
+    }
+    if (i > 0 && a.standoff_mm[i] > kStoodOffMm && a.standoff_mm[i - 1] > kStoodOffMm)
+      a.standoff_length_mm += (a.points[i] - a.points[i - 1]).norm();
+  }
+}
+
 /// One region's candidate channels, each made bendable — no stretch tighter than the bend radius
 /// — and measured alike: spacing, crossings, turn gap and the region's coverage.
 class RegionCandidates {
@@ -144,8 +162,10 @@ class RegionCandidates {
       if (!on_region_) on_region_ = std::make_unique<ClosestPointQuery>(mesh);
       FairingOptions fo;
       fo.bend_radius_mm = o_.spiral.bend_radius_mm;
+      fo.standoff = o_.standoff;
       FairingResult f = fair_axis(mesh, region_.bdm, *on_region_, a.points, fo);
       if (f.changed) {
+        a.standoff_mm = std::move(f.standoff_mm);
         a.faired = true;
         a.points = std::move(f.points);
         a.bdm = std::move(f.bdm);
@@ -157,6 +177,7 @@ class RegionCandidates {
         a.length_mm = polyline_length(a.points);
       }
     }
+    measure_standoff(a);
     a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
     a.turn_gap_mm = min_turn_gap(a.points, kTurnSeparationPitches * W_);
     const auto spacing = neighbour_spacing(a.points, a.bdm, W_);

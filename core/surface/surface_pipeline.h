@@ -48,6 +48,8 @@ struct SurfacePipelineOptions {
   /// Centre lines of neighbouring turns at least this far apart (tube OD + gap; 0: not checked):
   /// a candidate that comes closer is passed over, and the check `turn_gap_mm` reports it.
   double min_turn_gap_mm = 0;
+  /// Where a channel may leave the surface, outward, to stay bendable (none: it stays on it).
+  StandoffRoom standoff;
 };
 
 /// One channel axis on the surface.
@@ -78,7 +80,15 @@ struct ChannelAxis {
   /// the axis as written (tightest_radius(), what the fairing holds to the bend radius).
   double tightest_radius_mm = 0;
   double turn_gap_mm = 0;  ///< closest approach of neighbouring turns (min_turn_gap)
+  /// Per point: distance off the working surface, outward (0 on it; empty: nowhere off it).
+  std::vector<double> standoff_mm;
+  double max_standoff_mm = 0;  ///< the largest of them
+  Vec3 max_standoff_at = Vec3::Zero();
+  double standoff_length_mm = 0;  ///< length of axis more than kStoodOffMm off the surface
 };
+
+/// An axis point this far (mm) off its working surface counts as stood off in the report.
+constexpr double kStoodOffMm = 0.5;
 
 /// What became of one region of the decomposition.
 struct RegionOutcome {

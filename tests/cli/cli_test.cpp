@@ -547,8 +547,17 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
       EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
     }
   }
+  // Room to stand off: half the bend radius by default, echoed; each channel says how far it used
+  // it, and none comes nearer the part than l_m (check part_distance_mm, passing above).
+  EXPECT_EQ(report["inputs"]["channel"]["max_standoff"], "auto");
+  EXPECT_EQ(report["design"]["max_standoff_mm"], 18.0);
+  int part_distance_checks = 0;
+  for (const auto& c : report["checks"]) part_distance_checks += c["name"] == "part_distance_mm";
+  EXPECT_EQ(part_distance_checks, static_cast<int>(report["channels"].size()));
   const auto block = report["mold_halves"]["block"];
   for (const auto& c : report["channels"]) {
+    EXPECT_LE(c["standoff"]["max_mm"].get<double>(), 18.0) << c["id"];
+    EXPECT_GE(c["standoff"]["length_mm"].get<double>(), 0.0) << c["id"];
     EXPECT_GE(c["tube"]["min_clr_mm"].get<double>(), 36.0) << c["id"];
     EXPECT_LE(c["tube"]["max_deviation_mm"].get<double>(), 0.5) << c["id"];
     // Both legs leave through a face of the block: the exit lies on its boundary.

@@ -6,6 +6,7 @@
 
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
+#include "core/mold/offset_surface.h"
 #include "core/samples/shapes.h"
 
 using namespace spiralcool;
@@ -93,4 +94,69 @@ TEST(AxisFairing, AnUnbendableHairpinIsDroppedAndTheLongestRunKept) {
   double kept = 0;
   for (size_t i = 1; i < r.points.size(); ++i) kept += (r.points[i] - r.points[i - 1]).norm();
   EXPECT_GT(kept, 100.0);
+}
+
+namespace {
+
+/// A closed box [0, 200]² × [0, 60] of twelve triangles, outward.
+Mesh box_part() {
+  std::vector<Vec3> p;
+  for (int k = 0; k < 8; ++k) p.emplace_back(k & 1 ? 200 : 0, k & 2 ? 200 : 0, k & 4 ? 60 : 0);
+  const std::vector<Face> f = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                               {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return make_mesh(p, f);
+}
+
+}  // namespace
+
+// A turn round a box's walls at depth l_m runs on the offset: plan-view corners of radius l_m,
+// far tighter than the bender. With room to stand off, each corner becomes a bend of the bender's
+// radius outside the offset cylinder, touching it at the corner's middle and lifted either side
+// (at least (R − l_m)(1 − cos 45°), what a single arc needs), back on the surface in the middle of
+// every wall; never nearer the box than l_m, never farther than the room allows.
+TEST(AxisFairing, ATurnRoundBoxWallsStandsOffAtTheCornersNeverTowardsThePart) {
+  const Mesh part = box_part();
+  const double lm = 10.0, R = 36.0;
+  OffsetOptions oo;
+  oo.distance_mm = lm;
+  oo.voxel_mm = 1.0;
+  const Mesh surface = offset_surface(part, oo).mesh;
+  const std::vector<double> bdm(surface.n_vertices(), 0.0);
+  // The turn at z = 30 on the exact offset: straights at −lm and 100 + lm, quarter circles of
+  // radius lm round the vertical edges; open by 10 mm so that it is a spiral's turn.
+  std::vector<Vec3> laid;
+  const double step = 1.0;
+  const Vec3 corners[4] = {{200, 0, 30}, {200, 200, 30}, {0, 200, 30}, {0, 0, 30}};
+  for (int c = 0; c < 4; ++c) {
+    const Vec3 o = corners[c];
+    const double a0 = (c - 1) * 0.5 * M_PI;  // the wall before corner c faces this way
+    for (double s = 100.0 * (c == 0); s < 200.0; s += step) {  // along the wall into corner c
+      const Vec3 n(std::cos(a0), std::sin(a0), 0), t(-std::sin(a0), std::cos(a0), 0);
+      laid.push_back(o + lm * n - (200.0 - s) * t);
+    }
+    for (double a = 0; a < 0.5 * M_PI; a += step / lm)
+      laid.push_back(o + lm * Vec3(std::cos(a0 + a), std::sin(a0 + a), 0));
+  }
+  for (double x = 0; x < 90.0; x += step) laid.push_back(Vec3(x, -lm, 30));  // ends mid-wall
+  const ClosestPointQuery on_surface(surface);
+  FairingOptions o;
+  o.bend_radius_mm = R;
+  o.standoff.max_mm = 0.5 * R;
+  const FairingResult r = fair_axis(surface, bdm, on_surface, laid, o);
+  ASSERT_TRUE(r.changed);
+  EXPECT_FALSE(r.cut) << r.cut_from_inlet_mm << " " << r.cut_length_mm;
+  EXPECT_GE(tightest_radius(r.points, o.scale_mm), R);
+  const auto to_part = distance_to_mesh(part, r.points);
+  double largest = 0;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    ASSERT_GE(to_part[i], lm - o.standoff.tolerance_mm) << i;
+    ASSERT_LE(to_part[i], lm + o.standoff.max_mm + 1e-6) << i;
+    largest = std::max(largest, to_part[i] - lm);
+  }
+  EXPECT_GT(largest, (R - lm) * (1 - std::cos(M_PI / 4)) - 1.0);
+  EXPECT_LE(largest, o.standoff.max_mm + 1e-9);
+  ASSERT_EQ(r.standoff_mm.size(), r.points.size());
+  // Along the middle of every wall the tube lies on the surface.
+  for (const Vec3& mid : {Vec3(210, 100, 30), Vec3(100, 210, 30), Vec3(-10, 100, 30)})
+    EXPECT_LT(point_polyline_distance(mid, r.points), 0.5);
 }
