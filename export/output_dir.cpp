@@ -138,6 +138,18 @@ StagedDirectory::~StagedDirectory() {
   fs::remove_all(staging_, ec);
 }
 
+fs::path StagedDirectory::file(const std::string& name) const {
+  const fs::path p = staging_ / name;
+  if (p.parent_path() != staging_) {
+    std::error_code ec;
+    fs::create_directories(p.parent_path(), ec);
+    if (ec)
+      throw ExportError((final_ / name).parent_path().string() + ": cannot create the folder (" +
+                        ec.message() + ")");
+  }
+  return p;
+}
+
 void StagedDirectory::commit() {
   const std::string shown = final_.string();
   const fs::path dest = absolute_clean(final_);

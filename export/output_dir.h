@@ -33,7 +33,9 @@ class StagedDirectory {
   StagedDirectory& operator=(const StagedDirectory&) = delete;
 
   const std::filesystem::path& path() const { return staging_; }
-  std::filesystem::path file(const std::string& name) const { return staging_ / name; }
+  /// Where to write `name` ('/'-separated, relative: "axes.csv", "maps/cavity.svg"); the folder
+  /// it names inside the staging folder is made here. \throw ExportError when it cannot be.
+  std::filesystem::path file(const std::string& name) const;
 
   /// Moves every file written, and the manifest listing them, into final_dir: a new (or empty)
   /// directory, or an earlier output, whose listed files are replaced (those this run did not

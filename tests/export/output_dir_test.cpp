@@ -92,6 +92,64 @@ TEST(OutputDir, CommitReplacesItsOwnFilesAndKeepsTheUsers) {
   EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});
 }
 
+TEST(OutputDir, FilesInASubdirectoryAreListedReplacedAndRemoved) {
+  const fs::path dir = scratch(), out = dir / "out";
+  {
+    StagedDirectory first(out, {});
+    write_file(first.file("maps/cavity.svg"), "old cavity");  // the folder is made on the way
+    write_file(first.file("maps/core.svg"), "old core");
+    write_file(first.file("axes.csv"), "old");
+    first.commit();
+  }
+  EXPECT_EQ(entries(out / "maps"), (std::vector<std::string>{"cavity.svg", "core.svg"}));
+  EXPECT_NE(read(out / kManifest).find("\nmaps/cavity.svg\n"), std::string::npos);
+  write(out / "maps" / "notes.txt", "the user's");
+  {
+    StagedDirectory second(out, {});
+    write_file(second.file("maps/cavity.svg"), "new cavity");
+    write_file(second.file("axes.csv"), "new");
+    second.commit();
+  }
+  // Its own map replaced, the one not written again removed, the user's file in the folder kept.
+  EXPECT_EQ(entries(out / "maps"), (std::vector<std::string>{"cavity.svg", "notes.txt"}));
+  EXPECT_EQ(read(out / "maps" / "cavity.svg"), "new cavity");
+  {
+    StagedDirectory third(out, {});
+    write_file(third.file("axes.csv"), "newer");
+    third.commit();
+  }
+  EXPECT_EQ(entries(out / "maps"), std::vector<std::string>{"notes.txt"});
+  fs::remove(out / "maps" / "notes.txt");
+  {
+    StagedDirectory fourth(out, {});
+    write_file(fourth.file("maps/cavity.svg"), "again");
+    fourth.commit();
+  }
+  {
+    StagedDirectory fifth(out, {});
+    write_file(fifth.file("axes.csv"), "last");
+    fifth.commit();
+  }
+  // A folder that held only SpiralCool's maps goes with them.
+  EXPECT_EQ(entries(out), (std::vector<std::string>{kManifest, "axes.csv"}));
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"out"});
+}
+
+TEST(OutputDir, RefusesAFileOfTheUsersWhereASubdirectoryGoes) {
+  const fs::path dir = scratch(), out = dir / "out";
+  {
+    StagedDirectory first(out, {});
+    write_file(first.file("axes.csv"), "old");
+    first.commit();
+  }
+  write(out / "maps", "the user's file");
+  StagedDirectory second(out, {});
+  write_file(second.file("maps/cavity.svg"), "map");
+  EXPECT_THROW(second.commit(), InputError);
+  EXPECT_EQ(read(out / "maps"), "the user's file");
+  EXPECT_EQ(read(out / "axes.csv"), "old");
+}
+
 TEST(OutputDir, RefusesANonEmptyDirectoryItDidNotWrite) {
   const fs::path dir = scratch(), out = dir / "out";
   fs::create_directories(out);
