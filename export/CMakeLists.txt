@@ -1,4 +1,4 @@
-# export: the plain formats SpiralCool writes (CSV, PLY, JSON), all or nothing. No OpenCASCADE here:
+# export: the plain formats SpiralCool writes (CSV, PLY, JSON, the SVG maps), all or nothing. No OpenCASCADE here:
 # STEP lives in step/.
 add_library(spiralcool_export STATIC
   export_error.h
@@ -12,6 +12,8 @@ add_library(spiralcool_export STATIC
   bend_report.cpp
   ply.h
   ply.cpp
+  surface_map.h
+  surface_map.cpp
 )
 target_include_directories(spiralcool_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_export PUBLIC spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json)

@@ -50,6 +50,7 @@ add_executable(export_tests
   export/output_dir_test.cpp
   export/tables_test.cpp
   export/ply_test.cpp
+  export/surface_map_test.cpp
 )
 target_link_libraries(export_tests PRIVATE spiralcool_export GTest::gtest_main)
 target_compile_options(export_tests PRIVATE ${SPIRALCOOL_WARNINGS})
