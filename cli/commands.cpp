@@ -25,6 +25,7 @@
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
+#include "export/surface_map.h"
 #include "export/tables.h"
 #include "step/step_part.h"
 
@@ -87,6 +88,30 @@ void write_tube_tables(const StagedDirectory& out, const std::string& id, const 
   write_file(out.file("tube_" + id + "_xyz.csv"), tube_xyz_csv(t.fit.path));
   write_file(out.file("tube_" + id + "_lra.csv"), tube_lra_csv(t.fit.lra));
   write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
+}
+
+/// The axis's standoff from its working surface, one value per point, once ChannelAxis carries
+/// `std::vector<double> standoff_mm` (another branch adds it; this overload is chosen then);
+/// until then, or for an axis whose points changed since (shortened for its legs), none.
+template <class Axis>
+auto standoff_of(const Axis& a, int) -> decltype(a.standoff_mm, std::vector<double>()) {
+  return a.standoff_mm.size() == a.points.size() ? a.standoff_mm : std::vector<double>();
+}
+template <class Axis>
+std::vector<double> standoff_of(const Axis&, long) {
+  return {};
+}
+
+/// A channel as its map draws it: the axis, its standoff, and the failed checks with a place —
+/// every one of `own` (the channel's tube checks) and those of `shared` naming the channel.
+MapChannel map_channel(const ChannelAxis& a, const std::vector<Check>& own,
+                       const std::vector<Check>& shared) {
+  MapChannel m{a.id, a.points, standoff_of(a, 0), {}};
+  for (const Check& c : own)
+    if (!c.pass && c.at) m.marks.push_back({*c.at, c.name});
+  for (const Check& c : shared)
+    if (!c.pass && c.at && c.channel == a.id) m.marks.push_back({*c.at, c.name});
+  return m;
 }
 
 }  // namespace
@@ -157,6 +182,10 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
                {"refine", f.refine}};
   write_file(out.file("axes.csv"), axes_csv(d.channels));
   write_file(out.file("regions.csv"), regions_csv("surface", d.face_region));
+  std::vector<MapChannel> map;
+  for (const auto& c : d.channels) map.push_back(map_channel(c, {}, d.checks));
+  write_file(out.file("maps/surface.svg"),
+             surface_map_svg({"surface", &s.read.mesh, &d.bdm.distance, &d.face_region}, map));
   write_file(out.file("report.json"),
              surface_report(ri, s.read.mesh, s.read.repairs, d).dump(2) + "\n");
   out.commit();
@@ -418,7 +447,7 @@ class Stopwatch {
   std::map<std::string, double> ms_;
 };
 
-/// Everything `run` writes: tube tables, working surfaces, axes, regions and the report.
+/// Everything `run` writes: tube tables, working surfaces, axes, regions, the maps and the report.
 void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart& part,
                    const PartDesign& d, const Tubes& tubes, Stopwatch& clock) {
   for (size_t i = 0; i < tubes.designs.size(); ++i)
@@ -434,6 +463,18 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
   write_file(out.file("axes.csv"), axes_csv(d.channels));
   write_file(out.file("regions.csv"), regions);
   clock.lap("write");
+  MapOptions map_options;
+  map_options.draw = vec(job.draw);
+  for (const auto& s : d.surfaces) {
+    std::vector<MapChannel> map;
+    for (size_t i = 0; i < d.channels.size(); ++i)
+      if (d.channel_surface[i] == s.name)
+        map.push_back(map_channel(d.channels[i], tubes.designs[i].checks, s.design.checks));
+    write_file(out.file("maps/" + s.name + ".svg"),
+               surface_map_svg({s.name, &s.mesh, &s.design.bdm.distance, &s.design.face_region},
+                               map, map_options));
+  }
+  clock.lap("maps");
   write_file(out.file("report.json"),
              part_report(job.echo, part.source, part.mesh, d, tubes.designs, tube_options(job),
                          tubes.routes, clock.ms())

@@ -203,13 +203,18 @@ TEST(Cli, SpiralWritesAxesRegionsAndReport) {
   EXPECT_GT(report["channels"][0]["area_inside_last_turn_mm2"].get<double>(), 0.0);
   for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   EXPECT_TRUE(report["timing_ms"].contains("boundary_distance"));
-  // Nothing but the three files and the manifest listing them, and no staging folder beside.
+  // Nothing but the four files and the manifest listing them, and no staging folder beside.
   std::set<std::string> files;
-  for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
-  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "axes.csv", "regions.csv",
-                                          "report.json"}));
+  for (auto& e : fs::recursive_directory_iterator(out))
+    if (!e.is_directory()) files.insert(e.path().lexically_relative(out).generic_string());
+  EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "axes.csv", "maps/surface.svg",
+                                          "regions.csv", "report.json"}));
+  EXPECT_EQ(slurp(out / "maps" / "surface.svg").rfind("</svg>\n"),
+            slurp(out / "maps" / "surface.svg").size() - 7);
   const std::string manifest = slurp(out / ".spiralcool-manifest");
-  EXPECT_NE(manifest.find("\naxes.csv\nregions.csv\nreport.json\n"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\naxes.csv\nmaps/surface.svg\nregions.csv\nreport.json\n"),
+            std::string::npos)
+      << manifest;
   for (auto& e : fs::directory_iterator(scratch()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
@@ -220,6 +225,7 @@ TEST(Cli, SameInputSameOutputByteForByte) {
   ASSERT_EQ(run("spiral " + disk_obj().string() + " --pitch 10 --out " + b.string()).status, 0);
   EXPECT_EQ(slurp(a / "axes.csv"), slurp(b / "axes.csv"));
   EXPECT_EQ(slurp(a / "regions.csv"), slurp(b / "regions.csv"));
+  EXPECT_EQ(slurp(a / "maps" / "surface.svg"), slurp(b / "maps" / "surface.svg"));
   // The report is identical but for the measured stage times.
   auto ra = nlohmann::json::parse(slurp(a / "report.json"));
   auto rb = nlohmann::json::parse(slurp(b / "report.json"));
@@ -620,6 +626,11 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   EXPECT_EQ(slurp(out / "axes.csv"), slurp(again / "axes.csv"));
   EXPECT_EQ(ply, slurp(again / "working_surfaces.ply"));
   EXPECT_EQ(slurp(out / "tube_cavity-1_lra.csv"), slurp(again / "tube_cavity-1_lra.csv"));
+  for (const char* map : {"maps/cavity.svg", "maps/core.svg"}) {
+    const std::string svg = slurp(out / map);
+    EXPECT_NE(svg.find("<path d=\"M"), std::string::npos) << map;  // faces
+    EXPECT_EQ(svg, slurp(again / map)) << map;
+  }
 }
 
 TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
