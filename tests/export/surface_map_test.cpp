@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -277,6 +278,31 @@ TEST(SurfaceMap, DrawingDownwardsIsSeenFromBelowWithoutMirroring) {
   // 180° about x, not a mirror image.
   EXPECT_GT(lines[0][1].first, lines[0][0].first + 10);
   EXPECT_GT(lines[0][2].second, lines[0][1].second + 10);
+}
+
+TEST(SurfaceMap, ATiltedDrawDirectionIsNamedByItsComponents) {
+  const Dome d;
+  MapOptions o;
+  o.draw = Vec3(1, 0, 1);  // any length
+  const std::string svg = surface_map_svg(d.surface(), {spiral("1", 40.2, 0.3, 1.3, 2)}, o);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_NE(svg.find(">top, seen from (0.707, 0, 0.707)</text>"), std::string::npos);
+  // Seen at 45°, the dome hides part of its own far side, but far from half of it.
+  const size_t drawn =
+      count(group(group(svg, "<g id=\"top-view\""), "<g class=\"faces\""), "<path ");
+  EXPECT_LT(drawn, d.mesh.n_faces());
+  EXPECT_GT(drawn, 0.6 * d.mesh.n_faces());
+}
+
+TEST(SurfaceMap, FacesWithoutADistanceAreGrey) {
+  Dome d;
+  d.bdm[0] = std::numeric_limits<double>::infinity();
+  const std::string svg = surface_map_svg(d.surface(), {});
+  EXPECT_GT(count(svg, "class=\"n\""), 0u);
+  const std::vector<double> t = ticks(svg);  // the range is that of the finite distances
+  ASSERT_FALSE(t.empty());
+  EXPECT_LT(t.back(), 63.0);
+  EXPECT_EQ(svg.find("inf"), std::string::npos);
 }
 
 TEST(SurfaceMap, SideViewShowsTheHeightUpwards) {
