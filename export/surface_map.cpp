@@ -728,7 +728,8 @@ std::string surface_map_svg(const MapSurface& s, const std::vector<MapChannel>& 
   const double avail = std::max(100.0, o.width_px - 2 * margin - 2 * gap - panel - 4 * pad);
   const double widths = std::max(1e-6, top.across.size() + side.across.size());
   const double heights = std::max(1e-6, std::max(top.along.size(), side.along.size()));
-  const double scale = std::min(avail / widths, o.max_view_height_px / heights);
+  // px per mm; at most 1000, so that a surface of (next to) no extent still gets finite numbers.
+  const double scale = std::min({avail / widths, o.max_view_height_px / heights, 1000.0});
   for (View* w : {&top, &side}) {
     w->scale = scale;
     w->pad = pad;
