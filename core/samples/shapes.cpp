@@ -145,12 +145,51 @@ Mesh make_peanut(double radius_mm, double neck_ratio, const ShapeOptions& o) {
 }
 
 Mesh make_trefoil(double radius_mm, double neck_ratio, const ShapeOptions& o) {
+  // s(φ) = a + b·cos 3φ. The rings round the centre are too coarse to follow cos 3φ (ring 1 has six
+  // vertices, two per lobe): scaled by s at their own vertices' angles, a ring's chord across a
+  // neck bulged past the next ring and its triangles turned over. So the lobes' amplitude b·w(ρ)
+  // grows from nothing at ρ0 to full at ρ1 (twenty edges out, at most R/2) with ρ·w(ρ) rising
+  // linearly: the rings within ρ0 are a disk scaled by a, the radial stretch a − b·d(ρw)/dρ stays
+  // above n/2, and beyond ρ1 (the boundary included) the map is the plain ρ·s(φ).
   Mesh m = make_disk(radius_mm, o);
-  for (auto v : m.vertices()) {
-    Vec3 p = m.point(v);
-    const double phi = std::atan2(p.y(), p.x());
-    const double scale = neck_ratio + (1.0 - neck_ratio) * 0.5 * (1.0 + std::cos(3.0 * phi));
-    m.set_point(v, Vec3(p.x() * scale, p.y() * scale, 0.0));
+  const double n = neck_ratio, a = 0.5 * (1.0 + n), b = 0.5 * (1.0 - n);
+  const double rho1 = std::min(0.5 * radius_mm, 20.0 * o.edge_mm), rho0 = 0.8 * n * rho1;
+  const double k = rho1 / (rho1 - rho0);
+  auto lobed = [&](const Vec3& p) {
+    const double rho = p.head<2>().norm(), phi = std::atan2(p.y(), p.x());
+    const double w = rho >= rho1 ? 1.0 : rho <= rho0 ? 0.0 : k * (rho - rho0) / rho;
+    const double scale = a + b * w * std::cos(3.0 * phi);
+    return Vec3(p.x() * scale, p.y() * scale, 0.0);
+  };
+  std::vector<Vec3> disk;
+  for (auto v : m.vertices()) disk.push_back(m.point(v));
+  for (auto v : m.vertices()) m.set_point(v, lobed(disk[v.idx()]));
+  // A thin jittered triangle across a neck can still turn over (the neck squeezes the rings to
+  // n/2 of their spacing): move the inner corners of every such triangle to the mean of their
+  // neighbours on the disk, in vertex order, until none is left.
+  for (int pass = 0; pass < 100; ++pass) {
+    std::vector<int> thin;
+    for (auto f : m.faces()) {
+      const auto c = face_points(m, f);
+      const Vec3 e1 = c[1] - c[0], e2 = c[2] - c[0];
+      if (e1.x() * e2.y() - e1.y() * e2.x() > 0.01 * (e1.squaredNorm() + e2.squaredNorm()))
+        continue;
+      for (auto v : m.fv_range(f))
+        if (!m.is_boundary(v)) thin.push_back(v.idx());
+    }
+    if (thin.empty()) break;
+    std::sort(thin.begin(), thin.end());
+    thin.erase(std::unique(thin.begin(), thin.end()), thin.end());
+    for (int i : thin) {
+      Vec3 sum = Vec3::Zero();
+      int count = 0;
+      for (auto u : m.vv_range(m.vertex_handle(i))) {
+        sum += disk[u.idx()];
+        ++count;
+      }
+      disk[i] = sum / count;
+      m.set_point(m.vertex_handle(i), lobed(disk[i]));
+    }
   }
   return m;
 }

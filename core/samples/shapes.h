@@ -41,7 +41,10 @@ Mesh make_dome(double a_mm, double b_mm, double c_mm, const ShapeOptions& option
 /// Its boundary-distance contours split in two above about n·R: a surface that is not ω-simple.
 Mesh make_peanut(double radius_mm, double neck_ratio, const ShapeOptions& options = {});
 
-/// A flat three-lobed disk: radius R scaled by s(φ) = n + (1 − n)(1 + cos 3φ)/2, n = neck_ratio.
+/// A flat three-lobed disk: radius R scaled by s(φ) = n + (1 − n)(1 + cos 3φ)/2, n = neck_ratio,
+/// its lobes' tips at φ = 0°, 120°, 240° reaching R and its necks n·R. Round the centre (out to
+/// twenty edges or R/2) the lobes fade into a plain disk scaled by (1 + n)/2, so that every face
+/// keeps facing +z; the outline is exactly R·s(φ).
 Mesh make_trefoil(double radius_mm, double neck_ratio, const ShapeOptions& options = {});
 
 /// Flat annulus between radii inner_mm and outer_mm (z = 0, normal +z).

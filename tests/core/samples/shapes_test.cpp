@@ -175,21 +175,24 @@ TEST(Shapes, TrefoilHasItsScaledDisksArea) {
   EXPECT_NEAR(neck, n * R, 0.05);
 }
 
-// BUG (core/samples/shapes.cpp, make_trefoil): the disk's vertices are scaled radially by s(φ) at
-// each vertex's own angle, which turns over the coarse triangles round the centre (ring 1 has six
-// vertices 60° apart, and s falls from 1 to n between them): 1–3 faces face −z at n = 0.3 and 2–7
-// at n = 0.15 (the neck ratio of the pipeline and decomposition tests), for most seeds and even
-// without jitter; the face at (0.62, 1.39) of make_trefoil(80, 0.3, {2, 0.25, 9}) is one. Enable
-// once the generator keeps every face facing +z (e.g. by scaling by s at each ring's own
-// resolution, or by leaving the rings within the neck width unscaled).
-TEST(Shapes, DISABLED_TrefoilFacesAllFaceUp) {
+// The rings round the centre are too coarse to follow the lobes (ring 1 has six vertices): scaled
+// by s(φ) at their own vertices, 1–7 of their faces turned over (make_trefoil now fades the lobes
+// out there). Every neck ratio and size the tests and benchmarks use, with and without jitter.
+TEST(Shapes, TrefoilFacesAllFaceUp) {
+  auto expect_up = [](const Mesh& m, const std::string& what) {
+    for (auto f : m.faces()) ASSERT_GT(face_normal(m, f).z(), 0.0) << what << " face " << f.idx();
+  };
   for (double n : {0.15, 0.3, 0.5})
-    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-      const Mesh m = make_trefoil(80, n, {2.0, 0.25, seed});
-      for (auto f : m.faces())
-        EXPECT_GT(face_normal(m, f).z(), 0.0)
-            << "n " << n << " seed " << seed << " face " << f.idx();
-    }
+    for (double jitter : {0.0, 0.25})
+      for (std::uint64_t seed = 1; seed <= 6; ++seed)
+        expect_up(make_trefoil(80, n, {2.0, jitter, seed}), "n " + std::to_string(n) + " jitter " +
+                                                                std::to_string(jitter) + " seed " +
+                                                                std::to_string(seed));
+  expect_up(make_trefoil(100, 0.15, {2.5, 0.2, 7}), "decomposition");
+  expect_up(make_trefoil(100, 0.15, {3.0, 0.2, 7}), "decomposition, coarse");
+  expect_up(make_trefoil(80, 0.3, {3.0, 0.3, 2}), "decomposition, 0.3");
+  expect_up(make_trefoil(40, 0.3, {2.0, 0.25, 1}), "small");
+  expect_up(make_trefoil(130, 0.15, {1.45, 0.2, 7}), "benchmark");
 }
 
 TEST(Shapes, DumbbellIsTwoDisksAndItsNeck) {
