@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
       "bending tables");
   run_cmd->add_option("part", run.part,
                       "STEP file (.step, .stp), mesh file (OBJ, STL, PLY, OFF) or embedded part "
-                      "(helmet, phone-cover); default: the job's [part], else helmet. Given "
+                      "(helmet, phone-cover, box, filleted-box, ribbed-box, cup, blob, "
+                      "holed-plate); default: the job's [part], else helmet. Given "
                       "with --job, it wins over the job's [part]");
   run_cmd->add_option("--job", run.job, "job file (TOML, docs/job-file.md)");
   run_cmd->add_flag("--list-keys", run.list_keys,
