@@ -234,12 +234,12 @@ TEST(Parts, BoxIsAClosedSharpEdgedHousing) {
   const Built& b = box_part();
   expect_solid(b, {{-80, -55, 0}, {80, 55, 45}}, 0, housing_volume(160, 110, 45, 2.5, 0), 0.5,
                0.005);
-  // Sharp: the mesh reaches the edges and corners of the outside and of the inside to within a
-  // voxel's diagonal (dual contouring puts a cell's vertex at the mean of its edge crossings, so
-  // it cuts an edge by up to a voxel), where 5 mm fillets would leave 2.1 and 3.7 mm.
+  // Sharp: the mesh reaches the edges and corners of the outside and of the inside within a voxel
+  // (dual contouring puts a cell's vertex at the mean of its edge crossings, cutting an edge by
+  // 0.2–0.4 mm), where 5 mm fillets would leave 2.1 and 3.7 mm.
   for (const Vec3& corner : {Vec3(80, 55, 20), Vec3(0, 55, 45), Vec3(80, 55, 45),
-                             Vec3(77.5, 52.5, 20), Vec3(-77.5, 0, 42.5)})
-    EXPECT_LT(distance_to(b.mesh, corner), 0.5 * std::sqrt(3.0)) << corner.transpose();
+                             Vec3(77.5, 52.5, 20), Vec3(-77.5, 0, 42.5), Vec3(77.5, 52.5, 42.5)})
+    EXPECT_LT(distance_to(b.mesh, corner), 0.5) << corner.transpose();
   // Open towards −Z: the ceiling of the inside is 2.5 mm below the top.
   EXPECT_NEAR(lowest_z_within(b.mesh, -5, 5, -5, 5), 42.5, 1e-6);
 }
