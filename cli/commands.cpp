@@ -248,10 +248,13 @@ LoadedPart load_part(const Job& job, const RunFlags& f, const Console& console) 
   const auto given = job.given.find("part.file");
   const std::string key = given == job.given.end() ? "" : given->second + ": ";
   std::error_code ec;
-  if (!fs::exists(p.source, ec))
+  if (!fs::exists(p.source, ec)) {
+    std::string names;
+    for (const std::string& n : embedded_part_names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError(key + p.source +
-                     (key.empty() ? ": no such file, and not an embedded part (helmet, phone-cover)"
+                     (key.empty() ? ": no such file, and not an embedded part (" + names + ")"
                                   : ": no such file"));
+  }
   if (fs::is_directory(p.source, ec))
     throw InputError(key + p.source + ": is a directory, not a part file");
   StepReadOptions so;

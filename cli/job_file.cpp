@@ -194,7 +194,7 @@ const std::vector<Key<Job>>& job_keys() {
       word<Job>("part", "file", &Job::part_file, "", {},
                 "a mesh or STEP file (relative to the job file's folder)")
           .path(),
-      word<Job>("part", "builtin", &Job::part_builtin, "helmet", {"helmet", "phone-cover"},
+      word<Job>("part", "builtin", &Job::part_builtin, "helmet", embedded_part_names(),
                 "an embedded part; it brings its case-study job"),
       direction<Job>("part", "draw_direction", &Job::draw, {0, 0, 1},
                      "the mold-opening direction; the cavity lies on its + side"),
