@@ -90,23 +90,17 @@ void write_tube_tables(const StagedDirectory& out, const std::string& id, const 
   write_file(out.file("tube_" + id + "_machine.csv"), tube_machine_csv(t.machine));
 }
 
-/// The axis's standoff from its working surface, one value per point, once ChannelAxis carries
-/// `std::vector<double> standoff_mm` (another branch adds it; this overload is chosen then);
-/// until then, or for an axis whose points changed since (shortened for its legs), none.
-template <class Axis>
-auto standoff_of(const Axis& a, int) -> decltype(a.standoff_mm, std::vector<double>()) {
+/// The axis' standoff from its working surface, one value per point; none for an axis whose
+/// points changed since (shortened for its legs).
+std::vector<double> standoff_of(const ChannelAxis& a) {
   return a.standoff_mm.size() == a.points.size() ? a.standoff_mm : std::vector<double>();
-}
-template <class Axis>
-std::vector<double> standoff_of(const Axis&, long) {
-  return {};
 }
 
 /// A channel as its map draws it: the axis, its standoff, and the failed checks with a place —
 /// every one of `own` (the channel's tube checks) and those of `shared` naming the channel.
 MapChannel map_channel(const ChannelAxis& a, const std::vector<Check>& own,
                        const std::vector<Check>& shared) {
-  MapChannel m{a.id, a.points, standoff_of(a, 0), {}};
+  MapChannel m{a.id, a.points, standoff_of(a), {}};
   for (const Check& c : own)
     if (!c.pass && c.at) m.marks.push_back({*c.at, c.name});
   for (const Check& c : shared)
@@ -422,6 +416,14 @@ Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, const Job& job,
   for (size_t i = 0; i < bent.size(); ++i) {
     ChannelAxis& c = d.channels[i];
     if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
+      // The legs took whole points off the ends: the standoff keeps the points left.
+      const auto first = std::find(c.points.begin(), c.points.end(), bent[i].axis.front());
+      const size_t from = static_cast<size_t>(first - c.points.begin());
+      if (c.standoff_mm.size() == c.points.size() && from + bent[i].axis.size() <= c.points.size())
+        c.standoff_mm = std::vector<double>(c.standoff_mm.begin() + from,
+                                            c.standoff_mm.begin() + from + bent[i].axis.size());
+      else
+        c.standoff_mm.clear();
       c.points = bent[i].axis;
       c.length_mm = bent[i].tube.fit.axis_length_mm;
     }
