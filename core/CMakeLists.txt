@@ -45,6 +45,8 @@ add_library(spiralcool_core STATIC
   surface/winding_spiral.cpp
   surface/fermat.h
   surface/fermat.cpp
+  surface/ring_path.h
+  surface/ring_path.cpp
   surface/axis_fairing.h
   surface/axis_fairing.cpp
   surface/axis_quality.h

@@ -26,6 +26,7 @@ add_executable(core_tests
   core/surface/spiral_test.cpp
   core/surface/winding_spiral_test.cpp
   core/surface/fermat_test.cpp
+  core/surface/ring_path_test.cpp
   core/surface/axis_fairing_test.cpp
   core/surface/axis_quality_test.cpp
   core/surface/surface_pipeline_test.cpp
