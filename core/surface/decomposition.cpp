@@ -12,6 +12,7 @@
 #include "core/format.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
+#include "core/surface/ring_path.h"
 
 namespace spiralcool {
 
@@ -97,11 +98,13 @@ std::vector<int> hole_cuts(const Mesh& parent, const Submesh& s) {
   return cuts;
 }
 
+std::vector<int> faces_to_clusters(const Mesh& m, const std::vector<int>& cluster,
+                                   int smoothing_passes, int& clusters);
+
 /// Splits region mesh `m` (BDM `bdm`, first multi-loop level `level`) into seed clusters. Returns
 /// per-face cluster labels (0 … clusters−1) or an empty vector when the seeds form one cluster.
 std::vector<int> split_by_seeds(const Mesh& m, const std::vector<double>& bdm, double level,
                                 double min_height, int smoothing_passes, int& clusters) {
-  const int nf = static_cast<int>(m.n_faces());
   // Seeds and their clusters: vertices above the level, flooded along edges. Clusters whose peak
   // does not rise min_height above the level are ripples of the discrete map, not regions.
   const SuperlevelPieces pieces = superlevel_pieces(m, bdm, level);
@@ -113,7 +116,14 @@ std::vector<int> split_by_seeds(const Mesh& m, const std::vector<double>& bdm, d
   for (size_t v = 0; v < cluster.size(); ++v)
     if (pieces.piece[v] >= 0) cluster[v] = significant[pieces.piece[v]];
   if (clusters < 2) return {};
+  return faces_to_clusters(m, cluster, smoothing_passes, clusters);
+}
 
+/// Per-face labels from per-vertex clusters (−1: none): multi-source Dijkstra on the dual graph
+/// from the faces around each cluster, boundaries smoothed, every region made one piece.
+std::vector<int> faces_to_clusters(const Mesh& m, const std::vector<int>& cluster,
+                                   int smoothing_passes, int& clusters) {
+  const int nf = static_cast<int>(m.n_faces());
   // Multi-source Dijkstra on the dual graph from the faces around each cluster.
   std::vector<Vec3> centre(nf);
   for (auto f : m.faces()) {
@@ -261,6 +271,68 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
     work.pop_front();
     Region leaf;
     leaf.mesh = extract_submesh(mesh, r.faces, r.cuts);
+    const int loops = boundary_loop_count(leaf.mesh.mesh);
+    if (o.ring_holes && loops > 1) {
+      // Holes, before any cut: split where the levels do (§4.2 — the borders then run through the
+      // narrow gaps between the holes and the boundary); a region with one hole whose levels are
+      // rings round it is left uncut. What is left with holes is cut below.
+      const bool whole = r.depth == 0 && r.cuts.empty() && o.surface_bdm &&
+                         leaf.mesh.mesh.n_vertices() == mesh.n_vertices();
+      BoundaryDistanceResult bdm;
+      if (whole) {
+        bdm.distance = *o.surface_bdm;
+        for (double v : bdm.distance)
+          if (std::isfinite(v)) bdm.max_distance = std::max(bdm.max_distance, v);
+      } else {
+        BoundaryDistanceOptions bo;
+        bo.refine = o.refine;
+        bdm = boundary_distance(leaf.mesh.mesh, bo);
+      }
+      OmegaSimpleOptions so;
+      so.min_height_mm = o.min_height_fraction * o.omega_mm;
+      so.offset = o.offset_mm.value_or(0.5 * o.omega_mm);
+      const auto topo = omega_simple(leaf.mesh.mesh, bdm.distance, o.omega_mm, so);
+      if (!topo.simple && r.depth < o.max_depth && regions_made < o.max_regions) {
+        int clusters = 0;
+        const auto label = split_by_seeds(leaf.mesh.mesh, bdm.distance, topo.first_split_value,
+                                          so.min_height_mm, o.smoothing_passes, clusters);
+        if (!label.empty()) {
+          result.splits.push_back({r.depth, static_cast<int>(r.faces.size()),
+                                   topo.first_split_value, topo.loops_at_split, clusters});
+          regions_made += clusters - 1;
+          std::vector<Pending> parts(clusters);
+          for (size_t i = 0; i < label.size(); ++i)
+            parts[label[i]].faces.push_back(leaf.mesh.parent_face[i]);
+          for (auto& p : parts) {
+            std::sort(p.faces.begin(), p.faces.end());
+            p.cuts = r.cuts;
+            p.depth = r.depth + 1;
+            p.split_bdm = topo.first_split_value;
+            p.split_loops = topo.loops_at_split;
+            work.push_back(std::move(p));
+          }
+          continue;
+        }
+      }
+      SpiralOptions ro;
+      ro.pitch_mm = o.omega_mm;
+      ro.margin_mm = so.offset;
+      ro.min_island_height_mm = so.min_height_mm;
+      if (topo.simple && loops == 2 && ring_simple(leaf.mesh.mesh, bdm.distance, ro)) {
+        leaf.bdm = std::move(bdm.distance);
+        leaf.max_bdm_mm = bdm.max_distance;
+        leaf.faces = r.faces;
+        leaf.cut_edges = r.cuts;
+        leaf.depth = r.depth;
+        leaf.split_bdm_mm = r.split_bdm;
+        leaf.split_loops = r.split_loops;
+        leaf.area_mm2 = surface_area(leaf.mesh.mesh);
+        leaf.omega_simple = true;
+        leaf.rings = true;
+        leaves.push_back(std::move(leaf));
+        continue;
+      }
+    }
     if (o.cut_holes && boundary_loop_count(leaf.mesh.mesh) > 1) {
       const auto cuts = hole_cuts(mesh, leaf.mesh);
       r.holes_cut = boundary_loop_count(leaf.mesh.mesh) - 1;

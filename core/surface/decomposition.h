@@ -23,6 +23,11 @@ struct DecompositionOptions {
   int max_regions = 512;      ///< stop splitting once this many regions exist (a hard bound)
   int smoothing_passes = 20;  ///< passes of the boundary-shortening face moves
   bool cut_holes = true;      ///< cut regions with several boundary loops into disks
+  /// A region with holes is first split where its own levels split (§4.2, uncut: the borders run
+  /// through the narrow gaps between holes and boundary); one with a single hole whose levels are
+  /// rings round it (ring_simple(), ring_path.h) is left uncut, for a ring path round the hole;
+  /// the others are cut into disks as before.
+  bool ring_holes = false;
   /// The surface's own BDM, when the caller has it: reused for the whole surface when that needs
   /// no cut, instead of being computed a second time.
   const std::vector<double>* surface_bdm = nullptr;
@@ -42,8 +47,11 @@ struct Region {
       0;                ///< level of its parent's own BDM at which it was split off (0 at depth 0)
   int split_loops = 0;  ///< how many loops that level had
   int holes_cut = 0;    ///< boundary loops joined to the outer one by cuts
-  bool omega_simple = false;  ///< its own BDM has one loop at every level i·ω
-  std::string note;           ///< why it is not ω-simple, when it is not
+  bool omega_simple = false;  ///< its own BDM has one loop at every level i·ω (or it is `rings`)
+  /// Left uncut round its one hole: every level of its own BDM is two loops round the hole
+  /// (ring_simple()), so it gets a ring path instead of a spiral.
+  bool rings = false;
+  std::string note;  ///< why it is not ω-simple, when it is not
   double area_mm2 = 0;
   Submesh mesh;             ///< the region as a mesh of its own, cut open
   std::vector<double> bdm;  ///< its boundary-distance map, from its own boundary

@@ -122,6 +122,50 @@ TEST(Decomposition, AnnulusIsCutIntoOneDisk) {
   expect_valid(ring, d, 15.0, "annulus");
 }
 
+TEST(Decomposition, AnnulusWithRingsIsLeftUncut) {
+  // With ring_holes the annulus keeps its hole: every level is two loops round it, for a ring
+  // path; its BDM is measured from both boundaries.
+  Mesh ring = make_annulus(100.0, 40.0, {2.5, 0.2, 11});
+  DecompositionOptions o;
+  o.omega_mm = 20.0;
+  o.ring_holes = true;
+  const auto d = decompose(ring, o);
+  ASSERT_EQ(d.regions.size(), 1u);
+  const Region& r = d.regions[0];
+  EXPECT_TRUE(r.rings);
+  EXPECT_TRUE(r.omega_simple);
+  EXPECT_EQ(r.holes_cut, 0);
+  EXPECT_TRUE(r.cut_edges.empty());
+  EXPECT_EQ(d.holes_cut, 0);
+  EXPECT_EQ(boundary_loop_count(r.mesh.mesh), 2);
+  EXPECT_NEAR(r.max_bdm_mm, 30.0, 1.5);  // the ridge at r = 70, 30 mm from either edge
+}
+
+TEST(Decomposition, HolesAreSplitWhereTheLevelsSplitBeforeTheyAreCut) {
+  // A plate with three holes two pitches from the edges: its level m + W parts in pieces, so
+  // with ring_holes it is split there first, uncut — the borders run through the gaps between the
+  // holes — and only the holes left inside a region are then cut. Every region ends a disk (or a
+  // ring region) and ω-simple.
+  Mesh plate =
+      make_plate_with_holes(200.0, {{60, 60, 20}, {145, 55, 15}, {100, 135, 25}}, {2.5, 0.2, 13});
+  DecompositionOptions o;
+  o.omega_mm = 20.0;
+  o.ring_holes = true;
+  const auto d = decompose(plate, o);
+  ASSERT_FALSE(d.splits.empty());
+  EXPECT_EQ(d.splits[0].depth, 0);
+  EXPECT_NEAR(d.splits[0].bdm_mm, 30.0, 1e-9);  // m + W: the first level in pieces
+  EXPECT_LT(d.holes_cut, 3);                    // fewer cuts than holes
+  std::vector<int> count(plate.n_faces(), 0);
+  for (const auto& r : d.regions) {
+    for (int f : r.faces) ++count[f];
+    EXPECT_TRUE(r.omega_simple) << "region " << r.id << ": " << r.note;
+    const Submesh s = extract_submesh(plate, r.faces, r.cut_edges);
+    EXPECT_EQ(boundary_loop_count(s.mesh), r.rings ? 2 : 1) << "region " << r.id;
+  }
+  for (size_t f = 0; f < count.size(); ++f) ASSERT_EQ(count[f], 1) << "face " << f;
+}
+
 TEST(Decomposition, PlateWithSeveralHoles) {
   Mesh plate = make_plate_with_holes(
       200.0, {{50, 50, 12}, {150, 60, 15}, {100, 140, 18}, {40, 160, 10}}, {2.5, 0.2, 13});
