@@ -65,7 +65,10 @@ Pattern pattern_of(const std::string& name) {
 }
 
 Linking linking_of(const std::string& name) {
-  return name == "drag" ? Linking::kDrag : name == "winding" ? Linking::kWinding : Linking::kBest;
+  return name == "drag"      ? Linking::kDrag
+         : name == "winding" ? Linking::kWinding
+         : name == "rings"   ? Linking::kRings
+                             : Linking::kBest;
 }
 
 /// An error of the bending stage, led by what to change: the springback keys (or flags) when the
@@ -114,8 +117,9 @@ int run_bdm(const BdmFlags& f, const CommonFlags& common) {
 int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   if (f.pattern != "spiral" && f.pattern != "fermat")
     throw InputError("--pattern " + f.pattern + ": unknown pattern (allowed: spiral, fermat)");
-  if (f.linking != "best" && f.linking != "drag" && f.linking != "winding")
-    throw InputError("--linking " + f.linking + ": unknown linking (allowed: best, drag, winding)");
+  if (f.linking != "best" && f.linking != "drag" && f.linking != "winding" && f.linking != "rings")
+    throw InputError("--linking " + f.linking +
+                     ": unknown linking (allowed: best, drag, winding, rings)");
   const Console console(common.quiet);
   // Refuse an --out that would swallow the input before any work is done.
   std::vector<fs::path> inputs;
@@ -132,6 +136,7 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   o.spiral.pitch_mm = f.pitch_mm;
   o.spiral.margin_mm = f.margin_mm;
   o.spiral.bend_radius_mm = f.min_radius_mm;
+  o.min_separation_mm = f.min_separation_mm;
   o.pattern = pattern_of(f.pattern);
   o.linking = linking_of(f.linking);
   console.progress("boundary distance, decomposition and spirals");
@@ -154,6 +159,8 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
                {"pattern", f.pattern},
                {"linking", f.linking},
                {"min_radius_mm", f.min_radius_mm},
+               {"min_separation_mm", o.min_separation()},
+               {"min_separation_from", f.min_separation_mm ? "given" : "default: pitch / 2"},
                {"refine", f.refine}};
   write_file(out.file("axes.csv"), axes_csv(d.channels));
   write_file(out.file("regions.csv"), regions_csv("surface", d.face_region));

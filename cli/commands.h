@@ -27,6 +27,7 @@ struct SpiralFlags {
   std::string pattern = "spiral";
   std::string linking = "best";
   double min_radius_mm = 0;
+  std::optional<double> min_separation_mm;  ///< none: W / 2
   int refine = 3;
 };
 

@@ -238,7 +238,7 @@ const std::vector<Key<Job>>& job_keys() {
                   "no turn tighter than this, mm (the bender's radius applies anyway)"),
       word<Job>("channel", "pattern", &Job::pattern, "spiral", {"spiral", "fermat"},
                 "one spiral per region, or an in-out Fermat double spiral"),
-      word<Job>("channel", "linking", &Job::linking, "best", {"best", "drag", "winding"},
+      word<Job>("channel", "linking", &Job::linking, "best", {"best", "drag", "winding", "rings"},
                 "how turns are laid between contours (docs/cli.md)"),
       // [tube]
       number<Job>("tube", "od", &Job::tube_od_mm, 12, kPositive, "outer diameter, mm"),

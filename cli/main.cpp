@@ -79,8 +79,11 @@ int main(int argc, char** argv) {
   sp_cmd->add_option("--pattern", sp.pattern, "spiral | fermat")->capture_default_str();
   sp_cmd
       ->add_option("--linking", sp.linking,
-                   "best | drag (paper §3) | winding (level set of a winding field)")
+                   "best | drag (paper §3) | winding (level set of a winding field) | rings "
+                   "(contour loops joined by lane changes)")
       ->capture_default_str();
+  add_length(sp_cmd, "--min-separation", sp.min_separation_mm,
+             "turns of one channel closer than this fail a check, mm (default W/2)", true);
   sp_cmd
       ->add_option("--min-radius", sp.min_radius_mm,
                    "end before a turn tighter than this radius, mm (0 = no limit)")

@@ -86,6 +86,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
               {"holes_cut", reg.holes_cut},
               {"max_bdm_mm", num(reg.max_bdm_mm)},
               {"omega_simple", reg.omega_simple},
+              {"rings", reg.rings},
               {"status", out.status},
               {"channel", out.channel.empty() ? json() : json(out.channel)},
               {"uncovered_area_mm2", num(out.uncovered_area_mm2)}};
@@ -110,7 +111,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"length_with_neighbouring_turn", num(c.neighbour_share)},
                         {"min_self_distance_mm", num(c.min_self_distance_mm)},
                         {"tightest_radius_mm", num(c.tightest_radius_mm)},
-                        {"turn_gap_mm", num(c.turn_gap_mm)}});
+                        {"turn_separation_mm", num(c.turn_separation_mm)}});
     if (c.faired)
       channels.back()["fairing"] = {{"max_shift_mm", num(c.fairing_shift_mm)},
                                     {"dropped_at_inlet_mm", num(c.fairing_cut_inlet_mm)},

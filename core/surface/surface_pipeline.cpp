@@ -7,6 +7,7 @@
 #include "core/format.h"
 #include "core/stage_timer.h"
 #include "core/surface/fermat.h"
+#include "core/surface/ring_path.h"
 
 namespace spiralcool {
 
@@ -74,11 +75,13 @@ class RegionCandidates {
   }
 
   /// The candidate farthest from failing its worse target (spacing or coverage); a failed drag or
-  /// trace, an axis crossing itself or crowded turns disqualify.
+  /// trace, an axis crossing itself or turns closer than the separation limit (or the tubes' gap)
+  /// disqualify.
   double score(const ChannelAxis& a) const {
     const double margin =
         std::min(a.spacing_share - o_.spacing_min_share, a.coverage_share - o_.min_coverage);
-    const bool crowded = o_.min_turn_gap_mm > 0 && a.turn_gap_mm < o_.min_turn_gap_mm;
+    const bool crowded = a.turn_separation_mm < o_.min_separation() ||
+                         (o_.min_turn_gap_mm > 0 && a.turn_separation_mm < o_.min_turn_gap_mm);
     const bool disqualified =
         a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
     return margin - (disqualified ? kDisqualified : 0.0);
@@ -108,6 +111,22 @@ class RegionCandidates {
       a.end = s.end;
       found.push_back(measure(std::move(a), linking));
     };
+    // The ring path with a spur into the peak, and without one where that differs.
+    auto add_rings = [&] {
+      const SpiralResult s = ring_path(mesh, region_.bdm, o_.spiral);
+      if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W_) add(s, "rings");
+      RingPathOptions no_spur;
+      no_spur.spur = false;
+      const SpiralResult t = ring_path(mesh, region_.bdm, o_.spiral, no_spur);
+      if (t.turns() > 0 && t.length_mm > kMinWindingLengthPitches * W_ &&
+          t.length_mm != s.length_mm)
+        add(t, "rings, no spur");
+    };
+    // Round a hole left uncut only a ring path runs; with kRings, everywhere.
+    if (region_.rings || o_.linking == Linking::kRings) {
+      add_rings();
+      return found;
+    }
     if (o_.linking != Linking::kWinding) {
       const SpiralResult s = spiral(mesh, region_.bdm, o_.spiral);
       if (!s.points.empty() && s.turns() > 0) add(s, "drag");
@@ -132,6 +151,7 @@ class RegionCandidates {
         const SpiralResult s = winding_spiral(mesh, region_.bdm, fields[k], o_.spiral);
         if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W_) add(s, names[k]);
       }
+      if (o_.linking == Linking::kBest) add_rings();
     }
     return found;
   }
@@ -158,7 +178,7 @@ class RegionCandidates {
       }
     }
     a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
-    a.turn_gap_mm = min_turn_gap(a.points, kTurnSeparationPitches * W_);
+    a.turn_separation_mm = min_turn_gap(a.points, kTurnSeparationPitches * W_);
     const auto spacing = neighbour_spacing(a.points, a.bdm, W_);
     a.spacing_share = spacing_share_within(a.points, spacing, W_, o_.spacing_tolerance);
     a.neighbour_share = neighbour_share(a.points, spacing);
@@ -219,12 +239,14 @@ std::vector<Check> surface_checks(const SurfaceDesign& d, const SurfacePipelineO
     if (c.turns >= 2)
       checks.push_back(
           Check::at_least("turn_spacing", c.spacing_share, o.spacing_min_share).on(c.id));
-    // A crossing shows as a zero distance between segments that share no point.
+    // One measure of how close two turns come, held to two limits: the separation (W/2 by
+    // default) always, the tubes' OD + gap where tubes are made.
     checks.push_back(
-        Check::at_least("self_distance_mm", c.min_self_distance_mm, kCrossingMm).on(c.id));
+        Check::at_least("turn_separation_mm", c.turn_separation_mm, o.min_separation()).on(c.id));
     checks.push_back(Check::at_most("drag_failures", c.drag_failures, 0).on(c.id));
     if (o.min_turn_gap_mm > 0)
-      checks.push_back(Check::at_least("turn_gap_mm", c.turn_gap_mm, o.min_turn_gap_mm).on(c.id));
+      checks.push_back(
+          Check::at_least("turn_gap_mm", c.turn_separation_mm, o.min_turn_gap_mm).on(c.id));
   }
   checks.push_back(Check::at_least("coverage", d.coverage.share(), o.min_coverage));
   return checks;
@@ -235,6 +257,9 @@ std::vector<Check> surface_checks(const SurfaceDesign& d, const SurfacePipelineO
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
   const double W = o.spiral.pitch_mm;
   if (!(W > 0)) throw InputError("pitch " + short_number(W) + " mm: must be > 0");
+  if (!(o.min_separation() >= 0))
+    throw InputError("minimum turn separation " + short_number(o.min_separation()) +
+                     " mm: must be ≥ 0");
   SurfaceDesign d;
   StageTimer timer(d.timing_ms);
   d.area_mm2 = surface_area(mesh);
@@ -253,6 +278,8 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   dopt.max_depth = o.max_depth;
   dopt.max_regions = o.max_regions;
   dopt.surface_bdm = &d.bdm.distance;
+  dopt.ring_holes = o.pattern == Pattern::kSpiral &&
+                    (o.linking == Linking::kBest || o.linking == Linking::kRings);
   d.decomposition = decompose(mesh, dopt);
   timer.lap("decomposition");
 

@@ -6,6 +6,7 @@
 /// `spiralcool run` call this once per surface; the CLI only reads options and writes files.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,8 @@ enum class Pattern {
 enum class Linking {
   kDrag,     ///< §3.2: arc-length fractions of each contour, dragged across (spiral())
   kWinding,  ///< level set of u − W·θ, θ a winding field (winding_spiral())
-  kBest,     ///< both, per region; the one with the better spacing share is kept
+  kRings,    ///< contour loops joined by lane changes, round a hole left uncut (ring_path())
+  kBest,     ///< all, per region; the one with the better spacing share is kept
 };
 
 struct SurfacePipelineOptions {
@@ -45,9 +47,15 @@ struct SurfacePipelineOptions {
   double spacing_tolerance = 0.1;   ///< spacing check: within pitch·(1 ± this)…
   double spacing_min_share = 0.95;  ///< …over at least this share of the length
   double min_coverage = 0.9;        ///< coverage check: share of the area with BDM > W/2
-  /// Centre lines of neighbouring turns at least this far apart (tube OD + gap; 0: not checked):
-  /// a candidate that comes closer is passed over, and the check `turn_gap_mm` reports it.
+  /// Turns of one channel at least this far apart (mm): the smallest distance between points of
+  /// its axis more than 3·W apart along it (min_turn_gap). A candidate that comes closer is passed
+  /// over, and the check `turn_separation_mm` reports it. None: W / 2.
+  std::optional<double> min_separation_mm;
+  /// The same measure held to the tubes (OD + gap; 0: not checked), by the check `turn_gap_mm`;
+  /// a candidate below it is passed over too.
   double min_turn_gap_mm = 0;
+  /// The separation limit as used: min_separation_mm, or W / 2.
+  double min_separation() const { return min_separation_mm.value_or(0.5 * spiral.pitch_mm); }
 };
 
 /// One channel axis on the surface.
@@ -77,7 +85,9 @@ struct ChannelAxis {
   /// The one radius gauge of the report: the tightest circle through points 4 mm either side along
   /// the axis as written (tightest_radius(), what the fairing holds to the bend radius).
   double tightest_radius_mm = 0;
-  double turn_gap_mm = 0;  ///< closest approach of neighbouring turns (min_turn_gap)
+  /// Closest approach of two turns: the smallest distance between points more than 3·W apart
+  /// along the axis (min_turn_gap); held to min_separation() and to min_turn_gap_mm.
+  double turn_separation_mm = 0;
 };
 
 /// What became of one region of the decomposition.

@@ -506,6 +506,37 @@ TEST(Cli, ReplacesOnlyItsOwnFilesInAnEarlierOutput) {
   EXPECT_TRUE(fs::exists(disk_obj()));
 }
 
+TEST(Cli, MinSeparationSetsTheTurnSeparationCheck) {
+  // Turns of one channel closer than S fail a check (exit 1, everything written); the default is
+  // W/2, which the disk's turns a pitch apart pass.
+  const fs::path ok = scratch() / "separation_ok";
+  Outcome r = run("spiral " + disk_obj().string() + " --pitch 10 --out " + ok.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto report = nlohmann::json::parse(slurp(ok / "report.json"));
+  EXPECT_EQ(report["inputs"]["min_separation_mm"], 5.0);
+  EXPECT_EQ(report["inputs"]["min_separation_from"], "default: pitch / 2");
+  bool found = false;
+  for (const auto& c : report["checks"])
+    if (c["name"] == "turn_separation_mm") {
+      found = true;
+      EXPECT_EQ(c["limit"], 5.0);
+      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+    }
+  EXPECT_TRUE(found) << report["checks"].dump();
+  EXPECT_GE(report["channels"][0]["turn_separation_mm"].get<double>(), 5.0);
+  const fs::path tight = scratch() / "separation_tight";
+  r = run("spiral " + disk_obj().string() + " --pitch 10 --min-separation 15 --out " +
+          tight.string());
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("turn_separation_mm"), std::string::npos) << r.err;
+  report = nlohmann::json::parse(slurp(tight / "report.json"));
+  EXPECT_EQ(report["inputs"]["min_separation_mm"], 15.0);
+  EXPECT_EQ(report["inputs"]["min_separation_from"], "given");
+  expect_one_error_line(
+      run("spiral " + disk_obj().string() + " --pitch 10 --min-separation -1 --out x"),
+      "--min-separation");
+}
+
 TEST(Cli, LinkingIsChosenAndReported) {
   const fs::path out = scratch() / "linking_out";
   Outcome r =

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/check.h"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -241,4 +243,27 @@ TEST(AxisQuality, TurnGapOfAnArchimedeanSpiralIsItsPitch) {
   std::vector<Vec3> line;
   for (int i = 0; i <= 200; ++i) line.emplace_back(i, 0, 0);
   EXPECT_NEAR(min_turn_gap(line, 60), 61.0, 1e-9);
+}
+
+// Two turns of a spiral whose pitch shrinks to 6 mm on its way in: the separation (points more than
+// 3·W apart along the axis) finds the 6 mm, and the check held to W/2 fails; the turns a pitch
+// apart pass it.
+TEST(AxisQuality, TwoTurnsTooCloseFailTheSeparationCheck) {
+  const double W = 20;
+  std::vector<Vec3> p;
+  for (double phi = 0; phi < 2 * M_PI * 3; phi += 0.01) {
+    const double pitch = phi < 2 * M_PI ? W : 6.0;  // the second turn in comes 6 mm inside
+    const double r =
+        120 - (phi < 2 * M_PI ? W * phi : W * 2 * M_PI + pitch * (phi - 2 * M_PI)) / (2 * M_PI);
+    p.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
+  }
+  const double gap = min_turn_gap(p, 3 * W);
+  EXPECT_NEAR(gap, 6.0, 0.2);
+  EXPECT_FALSE(Check::at_least("turn_separation_mm", gap, 0.5 * W).pass);
+  std::vector<Vec3> even;
+  for (double phi = 0; phi < 2 * M_PI * 3; phi += 0.01) {
+    const double r = 120 - W * phi / (2 * M_PI);
+    even.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
+  }
+  EXPECT_TRUE(Check::at_least("turn_separation_mm", min_turn_gap(even, 3 * W), 0.5 * W).pass);
 }

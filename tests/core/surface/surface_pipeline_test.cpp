@@ -64,16 +64,87 @@ TEST(SurfacePipeline, DiskGetsOneChannel) {
 TEST(SurfacePipeline, DumbbellGetsTwoChannels) {
   expect_design({"dumbbell", make_dumbbell(50.0, 70.0, 16.0, {2.5, 0.2, 5}), 20.0, 2});
 }
-TEST(SurfacePipeline, LShapeIsEvenlySpaced) {
-  // §3's spiral keeps 76 % of the L's length within W ± 10 %; the winding-field candidate wins.
-  const Mesh l = make_l_shape(200.0, {2.5, 0.25, 9});
+/// The holes issue's targets, without bender (bend radius 0): every channel keeps 90 % of its
+/// length with a neighbouring turn within W ± 10 %, no two of its turns come closer than W/2, and
+/// 90 % of the area farther than W/2 from the boundary lies within 0.6·W of an axis.
+void expect_even_turns(const Case& c) {
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = c.pitch;
+  const SurfaceDesign d = design_surface(c.mesh, o);
+  EXPECT_GE(d.channels.size(), c.min_channels) << c.name;
+  expect_on_surface_uncrossed(c.mesh, d, c.name);
+  for (const auto& ch : d.channels) {
+    EXPECT_GE(ch.spacing_share, 0.90)
+        << c.name << " channel " << ch.id << " (" << ch.linking << ")";
+    EXPECT_GE(ch.turn_separation_mm, 0.5 * c.pitch) << c.name << " channel " << ch.id;
+    EXPECT_EQ(ch.drag_failures, 0) << c.name << " channel " << ch.id;
+  }
+  EXPECT_GE(d.coverage.share(), 0.90) << c.name;
+  for (const auto& check : d.checks) {
+    if (check.name == "turn_separation_mm" || check.name == "coverage") {
+      EXPECT_TRUE(check.pass) << c.name << ": " << check.name << " " << check.value;
+    }
+  }
+}
+
+TEST(SurfacePipeline, AnnulusGetsRingsRoundItsHole) {
+  // Left uncut: three rings round the hole (r = 90, 70, 50), one lane change each. Cut open, its
+  // spiral had turns 0.05·W apart.
+  const Mesh ring = make_annulus(100.0, 40.0, {2.5, 0.2, 11});
+  expect_even_turns({"annulus", ring, 20.0, 1});
   SurfacePipelineOptions o;
   o.spiral.pitch_mm = 20.0;
-  const SurfaceDesign d = design_surface(l, o);
+  const SurfaceDesign d = design_surface(ring, o);
+  ASSERT_EQ(d.decomposition.regions.size(), 1u);
+  EXPECT_TRUE(d.decomposition.regions[0].rings);
+  EXPECT_EQ(d.decomposition.holes_cut, 0);
   ASSERT_EQ(d.channels.size(), 1u);
-  EXPECT_GE(d.channels[0].spacing_share, 0.95);
-  EXPECT_EQ(d.channels[0].drag_failures, 0);
-  expect_on_surface_uncrossed(l, d, "L");
+  EXPECT_EQ(d.channels[0].linking, "rings");
+  EXPECT_EQ(d.channels[0].turns, 3);
+}
+TEST(SurfacePipeline, PlateWithThreeHolesIsEvenlySpaced) {
+  // Holes of radius 15–25, each two pitches from the nearest edge.
+  expect_even_turns(
+      {"plate with three holes",
+       make_plate_with_holes(200.0, {{60, 60, 20}, {145, 55, 15}, {100, 135, 25}}, {2.5, 0.2, 13}),
+       20.0, 2});
+}
+TEST(SurfacePipeline, LShapeIsEvenlySpaced) {
+  // §3's spiral keeps 76 % of the L's length within W ± 10 %; the winding field 96 %, but with
+  // turns 2.4 mm apart along the arms' ridge. The rings keep the pitch and their distance.
+  expect_even_turns({"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1});
+}
+TEST(SurfacePipeline, ThreeLobesAreEvenlySpaced) {
+  expect_even_turns({"three lobes", make_trefoil(100.0, 0.5, {2.5, 0.2, 7}), 20.0, 1});
+}
+
+TEST(SurfacePipeline, TurnsCloserThanTheSeparationFailItsCheck) {
+  // The disk's spiral keeps its turns a pitch apart: held to 1.5 pitches, every candidate is
+  // below the limit, the one laid is still the best of them, and the check fails.
+  const Mesh disk = make_disk(100.0, {2.5, 0.3, 3});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  const SurfaceDesign fine = design_surface(disk, o);
+  ASSERT_EQ(fine.channels.size(), 1u);
+  EXPECT_NEAR(o.min_separation(), 10.0, 1e-12);
+  o.min_separation_mm = 30.0;
+  const SurfaceDesign d = design_surface(disk, o);
+  ASSERT_EQ(d.channels.size(), 1u);
+  const Check* sep = nullptr;
+  for (const auto& c : d.checks)
+    if (c.name == "turn_separation_mm") sep = &c;
+  ASSERT_NE(sep, nullptr);
+  EXPECT_FALSE(sep->pass);
+  EXPECT_EQ(sep->limit, 30.0);
+  EXPECT_NEAR(sep->value, d.channels[0].turn_separation_mm, 1e-12);
+  EXPECT_LT(sep->value, 30.0);
+  for (const auto& c : fine.checks) {
+    if (c.name == "turn_separation_mm") {
+      EXPECT_TRUE(c.pass) << c.value;
+    }
+  }
+  // No tubes: no turn gap check.
+  for (const auto& c : d.checks) EXPECT_NE(c.name, "turn_gap_mm");
 }
 
 // Shapes whose regions are far from round: each region gets its channel, on the surface, free of
@@ -86,14 +157,14 @@ TEST(SurfacePipeline, ComplexShapesGetAValidChannelPerRegion) {
   };
   const Bound cases[] = {
       {{"trefoil", make_trefoil(100.0, 0.15, {2.5, 0.2, 7}), 15.0, 3}, 0.6, 0.9},
-      {{"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1}, 0.95, 0.85},
+      {{"L", make_l_shape(200.0, {2.5, 0.25, 9}), 20.0, 1}, 0.9, 0.9},
       {{"annulus", make_annulus(100.0, 40.0, {2.5, 0.2, 11}), 15.0, 1}, 0.95, 0.85},
       {{"plate with holes",
         make_plate_with_holes(200.0, {{50, 50, 12}, {150, 60, 15}, {100, 140, 18}, {40, 160, 10}},
                               {2.5, 0.2, 13}),
         15.0, 2},
-       0.85,
-       0.65}};
+       0.75,
+       0.85}};
   for (const Bound& b : cases) {
     const Case& c = b.c;
     SurfacePipelineOptions o;
@@ -106,6 +177,7 @@ TEST(SurfacePipeline, ComplexShapesGetAValidChannelPerRegion) {
     for (const auto& ch : d.channels) {
       EXPECT_EQ(ch.drag_failures, 0) << c.name << " channel " << ch.id;
       EXPECT_GE(ch.spacing_share, b.min_spacing) << c.name << " channel " << ch.id;
+      EXPECT_GE(ch.turn_separation_mm, 0.5 * c.pitch) << c.name << " channel " << ch.id;
     }
     EXPECT_GE(d.coverage.share(), b.min_coverage) << c.name;
   }
