@@ -1,6 +1,7 @@
 // Prints, for the generated surfaces of the decomposition tests, the regions, each channel's share
-// of its length with neighbouring turns within W ± 10 %, drag failures, and the coverage: the
-// table in docs/decomposition.md.   Run: build/examples/decomposition_table [spiral|fermat]
+// of its length with neighbouring turns within W ± 10 %, drag failures, how close its turns come
+// (turn separation, in pitches) and the coverage: the table in docs/decomposition.md.
+//   Run: build/examples/decomposition_table [spiral|fermat]
 
 #include <cstdio>
 #include <cstring>
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
       {"embedded dome", make_default_dome(), 20.0},
   };
   std::printf(
-      "surface,W,regions,channel spacing %% / drag failures / min self distance mm,coverage %%\n");
+      "surface,W,regions,channel linking / spacing %% / drag failures / turn separation W,"
+      "coverage %%\n");
   for (const Case& c : cases) {
     SurfacePipelineOptions o;
     o.spiral.pitch_mm = c.pitch;
@@ -38,9 +40,10 @@ int main(int argc, char** argv) {
     const SurfaceDesign d = design_surface(c.mesh, o);
     std::string channels;
     for (const auto& ch : d.channels) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "%s%.1f/%d/%.2f", channels.empty() ? "" : " ",
-                    100 * ch.spacing_share, ch.drag_failures, ch.min_self_distance_mm);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s/%.1f/%d/%.2f", channels.empty() ? "" : "; ",
+                    ch.linking.c_str(), 100 * ch.spacing_share, ch.drag_failures,
+                    ch.turn_separation_mm / c.pitch);
       channels += buf;
     }
     std::printf("%s,%g,%zu,%s,%.1f\n", c.name, c.pitch, d.decomposition.regions.size(),
