@@ -30,6 +30,8 @@ constexpr double kBelowLevelPitches = 0.05;
 /// A tip of a loop: where the points this far either side along it come within kTipChordPitches·W.
 constexpr double kTipReachPitches = 1.5;
 constexpr double kTipChordPitches = 0.75;
+/// A thin lane is joined this far past its tip.
+constexpr double kPastTipPitches = 0.25;
 /// Round a hole no two neighbouring lanes may come closer than this (the separation W/2, and a
 /// little)…
 constexpr double kNarrowestGapPitches = 0.6;
@@ -542,6 +544,9 @@ SpiralResult ring_path(const Mesh& mesh, const std::vector<double>& bdm, const S
         first.start = tip;
       }
     }
+    // A little past the tip, on that side: the tip's arc length is where its sides come nearest,
+    // not always its apex, and a lane change into the apex from the wrong side would hook round.
+    first.start += kPastTipPitches * W;
   } else if (!first.point()) {
     if (o.start_near) {
       first.start = first.closest(*o.start_near);
@@ -558,14 +563,20 @@ SpiralResult ring_path(const Mesh& mesh, const std::vector<double>& bdm, const S
       first.start = parallel_start(first, lanes[fixed - 1], ro.lane_change_pitches * W, W);
     }
   }
+  // Beside a thin lane the neighbours are joined a pitch along its side from the tip, not across
+  // the tip: there the ring outwards turns round the end of the ridge, and several of its points
+  // lie equally near the tip.
+  const double beside = first.thin ? W : 0.0;
   for (int j = fixed - 1; j >= 0; --j) {
     Lane& l = lanes[j];
-    l.start = l.closest(lanes[j + 1].at(lanes[j + 1].start));
+    l.start = l.closest(lanes[j + 1].at(lanes[j + 1].start + (j + 1 == fixed ? beside : 0.0)));
   }
   for (size_t j = 0; j < lanes.size(); ++j) {
     Lane& l = lanes[j];
-    if (static_cast<int>(j) > fixed)
-      l.start = l.closest(lanes[j - 1].at(lanes[j - 1].start + lanes[j - 1].end));
+    if (static_cast<int>(j) > fixed) {
+      const Lane& p = lanes[j - 1];
+      l.start = l.closest(p.at(p.start + p.end - (p.thin ? std::min(beside, 0.5 * p.end) : 0.0)));
+    }
     l.end = l.point() ? 0.0 : (l.thin ? thin_end(l, tips, W) : l.length());
   }
 
