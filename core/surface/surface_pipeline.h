@@ -54,6 +54,8 @@ struct SurfacePipelineOptions {
   /// The same measure held to the tubes (OD + gap; 0: not checked), by the check `turn_gap_mm`;
   /// a candidate below it is passed over too.
   double min_turn_gap_mm = 0;
+  /// Where a channel may leave the surface, outward, to stay bendable (none: it stays on it).
+  StandoffRoom standoff;
   /// The separation limit as used: min_separation_mm, or W / 2.
   double min_separation() const { return min_separation_mm.value_or(0.5 * spiral.pitch_mm); }
 };
@@ -88,7 +90,15 @@ struct ChannelAxis {
   /// Closest approach of two turns: the smallest distance between points more than 3·W apart
   /// along the axis (min_turn_gap); held to min_separation() and to min_turn_gap_mm.
   double turn_separation_mm = 0;
+  /// Per point: distance off the working surface, outward (0 on it; empty: nowhere off it).
+  std::vector<double> standoff_mm;
+  double max_standoff_mm = 0;  ///< the largest of them
+  Vec3 max_standoff_at = Vec3::Zero();
+  double standoff_length_mm = 0;  ///< length of axis more than kStoodOffMm off the surface
 };
+
+/// An axis point this far (mm) off its working surface counts as stood off in the report.
+constexpr double kStoodOffMm = 0.5;
 
 /// What became of one region of the decomposition.
 struct RegionOutcome {
