@@ -75,6 +75,9 @@ Vec3 normal_at(const Mesh& mesh, const std::vector<Vec3>& normals, int f, const 
 /// Cost of one unit (1/mm) of curvature beyond the bender's, against one mm of lift at one point:
 /// an infeasible window (not room enough to stand off) still gets the lift that comes nearest.
 constexpr double kCurvatureSlackCost = 1e6;
+/// Cost of the lift's own bend (1/mm at one point) against one mm of lift at one point: where the
+/// lift is not needed to round a bend, it runs straight, instead of waving between its bounds.
+constexpr double kLiftBendCost = 200.0;
 /// A window reaches this many bend radii beyond the points that need lifting: room for the
 /// S-bends that take the tube off the surface and back.
 constexpr double kLiftWindowRadii = 3.0;
@@ -92,19 +95,30 @@ void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, d
   const int nh = static_cast<int>(to - from);
   const int rows = nh - 2;
   if (rows <= 0) return;
-  // Columns: h (nh), then the slacks below and above each row.
-  const int cols = nh + 2 * rows;
+  // Columns: h (nh), the slacks below and above each row, and the lift's own bend h'' split into
+  // its positive and negative parts (u − v), whose use costs kLiftBendCost.
+  const int cols = nh + 4 * rows;
   std::vector<double> col_lo(cols, 0.0), col_hi(cols, COIN_DBL_MAX), cost(cols, 0.0);
   for (int j = 0; j < nh; ++j) {
     // Inside the axis the lift starts and ends flat on the surface: h = 0 at two points.
     col_hi[j] = ((flat_start && j <= 1) || (flat_end && j >= nh - 2)) ? 0.0 : max_mm;
     cost[j] = 1.0;
   }
-  for (int j = nh; j < cols; ++j) cost[j] = kCurvatureSlackCost;
+  for (int j = nh; j < nh + 2 * rows; ++j) cost[j] = kCurvatureSlackCost;
+  for (int j = nh + 2 * rows; j < cols; ++j) cost[j] = kLiftBendCost;
   const double c = 1.0 / (step * step);
   std::vector<int> row_index, col_index;
-  std::vector<double> value, row_lo(rows), row_hi(rows);
+  std::vector<double> value, row_lo(2 * rows), row_hi(2 * rows);
   for (int r = 0; r < rows; ++r) {
+    // Row rows + r: h'' − u + v = 0.
+    const int us[5] = {r, r + 1, r + 2, nh + 2 * rows + r, nh + 3 * rows + r};
+    const double uv[5] = {c, -2.0 * c, c, -1.0, 1.0};
+    for (int e = 0; e < 5; ++e) {
+      row_index.push_back(rows + r);
+      col_index.push_back(us[e]);
+      value.push_back(uv[e]);
+    }
+    row_lo[rows + r] = row_hi[rows + r] = 0.0;
     const size_t i = from + static_cast<size_t>(r) + 1;
     const int cs[5] = {r, r + 1, r + 2, nh + r, nh + rows + r};
     const double vs[5] = {c, -2.0 * c, c, 1.0, -1.0};
