@@ -88,6 +88,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
               {"omega_simple", reg.omega_simple},
               {"rings", reg.rings},
               {"status", out.status},
+              {"status_detail", out.detail.empty() ? json() : json(out.detail)},
               {"channel", out.channel.empty() ? json() : json(out.channel)},
               {"uncovered_area_mm2", num(out.uncovered_area_mm2)}};
     if (!reg.note.empty()) j["note"] = reg.note;

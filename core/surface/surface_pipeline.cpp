@@ -105,6 +105,9 @@ class RegionCandidates {
     return margin - (disqualified ? kDisqualified : 0.0);
   }
 
+  /// How §3's spiral on the region ended (kNoContour before lay()).
+  SpiralEnd spiral_end() const { return spiral_end_; }
+
   /// Every candidate the pattern and linking allow, measured.
   std::vector<ChannelAxis> lay() {
     std::vector<ChannelAxis> found;
@@ -147,6 +150,7 @@ class RegionCandidates {
     }
     if (o_.linking != Linking::kWinding) {
       const SpiralResult s = spiral(mesh, region_.bdm, o_.spiral);
+      spiral_end_ = s.end;
       if (!s.points.empty() && s.turns() > 0) add(s, "drag");
     }
     // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
@@ -210,10 +214,37 @@ class RegionCandidates {
 
   const Region& region_;
   const SurfacePipelineOptions& o_;
+  SpiralEnd spiral_end_ = SpiralEnd::kNoContour;  // how §3's spiral ended
   double W_;
   CoverageOptions ranking_;
   std::unique_ptr<ClosestPointQuery> on_region_;  // built once, for the first candidate faired
 };
+
+/// Why a region got no channel, as its status names it, with the figures behind it.
+void why_no_channel(RegionOutcome& out, const Region& region, SpiralEnd end,
+                    const SurfacePipelineOptions& o) {
+  const double margin = o.spiral.margin(), R = o.spiral.bend_radius_mm;
+  const double width = 2.0 * region.max_bdm_mm;
+  if (!region.omega_simple) {
+    out.status = "not omega-simple";
+    out.detail = "its contours still branch after the decomposition's bounds";
+  } else if (region.max_bdm_mm < margin) {
+    out.status = "narrower than the margin";
+    out.detail = "widest " + short_number(width, 4) + " mm, the margin " + short_number(margin, 4) +
+                 " mm from either side";
+  } else if (end == SpiralEnd::kMinRadius) {
+    out.status = "no bendable turn";
+    out.detail = "widest " + short_number(width, 4) + " mm " +
+                 (width < 2.0 * R ? "< 2 × the bend radius, " + short_number(2.0 * R, 4) +
+                                        " mm: no turn fits at the bender's radius"
+                                  : "≥ 2 × the bend radius, " + short_number(2.0 * R, 4) +
+                                        " mm, but its outermost turn has a corner tighter than "
+                                        "the bender");
+  } else {
+    out.status = "too small";
+    out.detail = "no closed contour at the margin longer than two pitches";
+  }
+}
 
 /// Every region's outcome: the best of its candidates becomes its channel, numbered in region
 /// order; a region without a candidate, or not ω-simple, keeps its whole area uncovered.
@@ -229,7 +260,7 @@ void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptio
       found = candidates->lay();
     }
     if (found.empty()) {
-      out.status = region.omega_simple ? "too small" : "not omega-simple";
+      why_no_channel(out, region, candidates ? candidates->spiral_end() : SpiralEnd::kNoContour, o);
       out.uncovered_area_mm2 = region.area_mm2;
       d.outcomes.push_back(out);
       continue;

@@ -102,9 +102,12 @@ constexpr double kStoodOffMm = 0.5;
 
 /// What became of one region of the decomposition.
 struct RegionOutcome {
-  int region = 0;                 ///< id, as in DecompositionResult::regions
-  std::string channel;            ///< its channel's id, empty when it has none
-  std::string status;             ///< "channel", "too small" (no turn fits), "not omega-simple"
+  int region = 0;       ///< id, as in DecompositionResult::regions
+  std::string channel;  ///< its channel's id, empty when it has none
+  /// "channel", or why it has none: "no bendable turn", "narrower than the margin", "too small"
+  /// (its outermost contour is shorter than two pitches), "not omega-simple".
+  std::string status;
+  std::string detail;             ///< the figures behind a status other than "channel"
   double uncovered_area_mm2 = 0;  ///< inside the last turn, or the whole region without channel
 };
 

@@ -236,3 +236,21 @@ TEST(SurfacePipeline, RegionTooSmallForOneTurnIsReportedWithItsArea) {
   EXPECT_EQ(small, 1);
   EXPECT_EQ(channels, 1);
 }
+
+TEST(SurfacePipeline, ARegionNarrowerThanTwoBendRadiiSaysSo) {
+  // A disk 60 mm across at W = 20 holds turns, but none a bender of radius 36 can make: the
+  // region's status names that, with its width against 2 × the radius.
+  const Mesh m = make_disk(30.0, {1.5, 0.2, 5});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.spiral.bend_radius_mm = 36.0;
+  const SurfaceDesign d = design_surface(m, o);
+  ASSERT_EQ(d.outcomes.size(), 1u);
+  EXPECT_EQ(d.outcomes[0].status, "no bendable turn");
+  EXPECT_NE(d.outcomes[0].detail.find("< 2 × the bend radius, 72 mm"), std::string::npos)
+      << d.outcomes[0].detail;
+  EXPECT_TRUE(d.channels.empty());
+  // Without the bender the same disk gets its spiral.
+  o.spiral.bend_radius_mm = 0;
+  EXPECT_EQ(design_surface(m, o).outcomes[0].status, "channel");
+}
