@@ -27,6 +27,25 @@ struct Pending {
   int holes_cut = 0;
 };
 
+/// Records the split of region r into `clusters` pieces (label per face of its submesh, whose
+/// parent faces are parent_face) and queues the pieces, one generation deeper.
+void queue_split(const Pending& r, const std::vector<int>& parent_face,
+                 const std::vector<int>& label, int clusters, const OmegaSimpleResult& topo,
+                 DecompositionResult& result, std::deque<Pending>& work) {
+  result.splits.push_back({r.depth, static_cast<int>(r.faces.size()), topo.first_split_value,
+                           topo.loops_at_split, clusters});
+  std::vector<Pending> parts(clusters);
+  for (size_t i = 0; i < label.size(); ++i) parts[label[i]].faces.push_back(parent_face[i]);
+  for (auto& p : parts) {
+    std::sort(p.faces.begin(), p.faces.end());
+    p.cuts = r.cuts;
+    p.depth = r.depth + 1;
+    p.split_bdm = topo.first_split_value;
+    p.split_loops = topo.loops_at_split;
+    work.push_back(std::move(p));
+  }
+}
+
 /// Parent edge joining two parent vertices (they are adjacent in the parent by construction).
 int parent_edge(const Mesh& parent, int a, int b) {
   auto h = parent.find_halfedge(parent.vertex_handle(a), parent.vertex_handle(b));
@@ -297,20 +316,8 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
         const auto label = split_by_seeds(leaf.mesh.mesh, bdm.distance, topo.first_split_value,
                                           so.min_height_mm, o.smoothing_passes, clusters);
         if (!label.empty()) {
-          result.splits.push_back({r.depth, static_cast<int>(r.faces.size()),
-                                   topo.first_split_value, topo.loops_at_split, clusters});
+          queue_split(r, leaf.mesh.parent_face, label, clusters, topo, result, work);
           regions_made += clusters - 1;
-          std::vector<Pending> parts(clusters);
-          for (size_t i = 0; i < label.size(); ++i)
-            parts[label[i]].faces.push_back(leaf.mesh.parent_face[i]);
-          for (auto& p : parts) {
-            std::sort(p.faces.begin(), p.faces.end());
-            p.cuts = r.cuts;
-            p.depth = r.depth + 1;
-            p.split_bdm = topo.first_split_value;
-            p.split_loops = topo.loops_at_split;
-            work.push_back(std::move(p));
-          }
           continue;
         }
       }
@@ -391,20 +398,8 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
       leaves.push_back(std::move(leaf));
       continue;
     }
-    result.splits.push_back({r.depth, static_cast<int>(r.faces.size()), topo.first_split_value,
-                             topo.loops_at_split, clusters});
+    queue_split(r, leaf.mesh.parent_face, label, clusters, topo, result, work);
     regions_made += clusters - 1;
-    std::vector<Pending> parts(clusters);
-    for (size_t i = 0; i < label.size(); ++i)
-      parts[label[i]].faces.push_back(leaf.mesh.parent_face[i]);
-    for (auto& p : parts) {
-      std::sort(p.faces.begin(), p.faces.end());
-      p.cuts = r.cuts;
-      p.depth = r.depth + 1;
-      p.split_bdm = topo.first_split_value;
-      p.split_loops = topo.loops_at_split;
-      work.push_back(std::move(p));
-    }
   }
   std::sort(leaves.begin(), leaves.end(),
             [](const Region& a, const Region& b) { return a.faces.front() < b.faces.front(); });
