@@ -27,6 +27,47 @@ struct Pending {
   int holes_cut = 0;
 };
 
+/// The BDM of a pending region's submesh: the surface's own, when the region is the whole
+/// surface uncut (same vertices, same order), else computed afresh.
+BoundaryDistanceResult region_bdm(const Mesh& mesh, const Submesh& sub, const Pending& r,
+                                  const DecompositionOptions& o) {
+  const bool whole =
+      r.depth == 0 && r.cuts.empty() && o.surface_bdm && sub.mesh.n_vertices() == mesh.n_vertices();
+  if (!whole) {
+    BoundaryDistanceOptions bo;
+    bo.refine = o.refine;
+    return boundary_distance(sub.mesh, bo);
+  }
+  BoundaryDistanceResult bdm;
+  bdm.distance = *o.surface_bdm;
+  bdm.has_boundary = true;
+  for (double v : bdm.distance)
+    if (std::isfinite(v)) bdm.max_distance = std::max(bdm.max_distance, v);
+  return bdm;
+}
+
+/// The levels the decomposition tests: offset + i·ω, islands lower than min_height_fraction·ω
+/// ignored.
+OmegaSimpleOptions level_options(const DecompositionOptions& o) {
+  OmegaSimpleOptions so;
+  so.min_height_mm = o.min_height_fraction * o.omega_mm;
+  so.offset = o.offset_mm.value_or(0.5 * o.omega_mm);
+  return so;
+}
+
+/// A finished region's figures from its pending entry and its BDM (its mesh is already set).
+void describe_leaf(Region& leaf, const Pending& r, BoundaryDistanceResult bdm) {
+  leaf.bdm = std::move(bdm.distance);
+  leaf.max_bdm_mm = bdm.max_distance;
+  leaf.faces = r.faces;
+  leaf.cut_edges = r.cuts;
+  leaf.depth = r.depth;
+  leaf.split_bdm_mm = r.split_bdm;
+  leaf.split_loops = r.split_loops;
+  leaf.holes_cut = r.holes_cut;
+  leaf.area_mm2 = surface_area(leaf.mesh.mesh);
+}
+
 /// Records the split of region r into `clusters` pieces (label per face of its submesh, whose
 /// parent faces are parent_face) and queues the pieces, one generation deeper.
 void queue_split(const Pending& r, const std::vector<int>& parent_face,
@@ -295,21 +336,8 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
       // Holes, before any cut: split where the levels do (§4.2 — the borders then run through the
       // narrow gaps between the holes and the boundary); a region with one hole whose levels are
       // rings round it is left uncut. What is left with holes is cut below.
-      const bool whole = r.depth == 0 && r.cuts.empty() && o.surface_bdm &&
-                         leaf.mesh.mesh.n_vertices() == mesh.n_vertices();
-      BoundaryDistanceResult bdm;
-      if (whole) {
-        bdm.distance = *o.surface_bdm;
-        for (double v : bdm.distance)
-          if (std::isfinite(v)) bdm.max_distance = std::max(bdm.max_distance, v);
-      } else {
-        BoundaryDistanceOptions bo;
-        bo.refine = o.refine;
-        bdm = boundary_distance(leaf.mesh.mesh, bo);
-      }
-      OmegaSimpleOptions so;
-      so.min_height_mm = o.min_height_fraction * o.omega_mm;
-      so.offset = o.offset_mm.value_or(0.5 * o.omega_mm);
+      BoundaryDistanceResult bdm = region_bdm(mesh, leaf.mesh, r, o);
+      const OmegaSimpleOptions so = level_options(o);
       const auto topo = omega_simple(leaf.mesh.mesh, bdm.distance, o.omega_mm, so);
       if (!topo.simple && r.depth < o.max_depth && regions_made < o.max_regions) {
         int clusters = 0;
@@ -326,14 +354,7 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
       ro.margin_mm = so.offset;
       ro.min_island_height_mm = so.min_height_mm;
       if (topo.simple && loops == 2 && ring_simple(leaf.mesh.mesh, bdm.distance, ro)) {
-        leaf.bdm = std::move(bdm.distance);
-        leaf.max_bdm_mm = bdm.max_distance;
-        leaf.faces = r.faces;
-        leaf.cut_edges = r.cuts;
-        leaf.depth = r.depth;
-        leaf.split_bdm_mm = r.split_bdm;
-        leaf.split_loops = r.split_loops;
-        leaf.area_mm2 = surface_area(leaf.mesh.mesh);
+        describe_leaf(leaf, r, std::move(bdm));
         leaf.omega_simple = true;
         leaf.rings = true;
         leaves.push_back(std::move(leaf));
@@ -349,35 +370,12 @@ DecompositionResult decompose(const Mesh& mesh, const DecompositionOptions& o) {
       r.cuts.erase(std::unique(r.cuts.begin(), r.cuts.end()), r.cuts.end());
       leaf.mesh = extract_submesh(mesh, r.faces, r.cuts);
     }
-    BoundaryDistanceOptions bo;
-    bo.refine = o.refine;
-    BoundaryDistanceResult bdm;
-    const bool whole = r.depth == 0 && r.cuts.empty() && o.surface_bdm &&
-                       leaf.mesh.mesh.n_vertices() == mesh.n_vertices();
-    if (whole) {
-      // The submesh of every face, uncut, is the surface itself with its vertex order.
-      bdm.distance = *o.surface_bdm;
-      bdm.has_boundary = true;
-      for (double v : bdm.distance)
-        if (std::isfinite(v)) bdm.max_distance = std::max(bdm.max_distance, v);
-    } else {
-      bdm = boundary_distance(leaf.mesh.mesh, bo);
-    }
+    BoundaryDistanceResult bdm = region_bdm(mesh, leaf.mesh, r, o);
     if (!bdm.has_boundary)
       throw InputError("the surface is closed (no boundary loop); a working surface must be open");
-    OmegaSimpleOptions so;
-    so.min_height_mm = o.min_height_fraction * o.omega_mm;
-    so.offset = o.offset_mm.value_or(0.5 * o.omega_mm);
+    const OmegaSimpleOptions so = level_options(o);
     const auto topo = omega_simple(leaf.mesh.mesh, bdm.distance, o.omega_mm, so);
-    leaf.bdm = bdm.distance;
-    leaf.max_bdm_mm = bdm.max_distance;
-    leaf.faces = r.faces;
-    leaf.cut_edges = r.cuts;
-    leaf.depth = r.depth;
-    leaf.split_bdm_mm = r.split_bdm;
-    leaf.split_loops = r.split_loops;
-    leaf.holes_cut = r.holes_cut;
-    leaf.area_mm2 = surface_area(leaf.mesh.mesh);
+    describe_leaf(leaf, r, bdm);
     if (topo.simple) {
       leaf.omega_simple = true;
       leaves.push_back(std::move(leaf));
