@@ -101,7 +101,8 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   if (!(d.max_standoff_mm >= 0))
     throw InputError("max_standoff " + short_number(d.max_standoff_mm) + " mm: must be >= 0");
   so.standoff.max_mm = d.max_standoff_mm;
-  so.standoff.tolerance_mm = o.standoff_tolerance_voxels * oo.voxel_mm;
+  // The offset mesh's own accuracy: how much nearer the part than l_m an axis on it may lie.
+  const double depth_tolerance_mm = o.standoff_tolerance_voxels * oo.voxel_mm;
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   std::vector<WorkingSurface> candidates;
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
@@ -156,7 +157,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
         if (dist < nearest) nearest = dist, nearest_at = p;
       }
       s.design.checks.push_back(
-          Check::at_least("part_distance_mm", nearest, lm - so.standoff.tolerance_mm)
+          Check::at_least("part_distance_mm", nearest, lm - depth_tolerance_mm)
               .on(c.id)
               .near(nearest_at, "part"));
       const std::string id = s.half + "-" + std::to_string(++n);

@@ -18,12 +18,11 @@ namespace spiralcool {
 
 /// Where an axis may leave its working surface: outward, away from the part, never towards it.
 /// The working surface is the part's offset, its faces facing away from the part (as the offset
-/// and the mould halves make them); a point may lie anywhere from tolerance_mm below it to max_mm
-/// above it, along its normal. Inactive (max_mm = 0), every point is put back on the surface — a
-/// surface handed over on its own says nothing of where its part lies.
+/// and the mould halves make them); a point is lifted along the normal by 0 … max_mm, never
+/// below the surface. Inactive (max_mm = 0), every point is put back on the surface — a surface
+/// handed over on its own says nothing of where its part lies.
 struct StandoffRoom {
-  double max_mm = 0;          ///< farthest a point may stand off outward
-  double tolerance_mm = 0.1;  ///< how far below the surface (towards the part) a point may be left
+  double max_mm = 0;  ///< farthest a point may stand off outward
   bool active() const { return max_mm > 0; }
 };
 

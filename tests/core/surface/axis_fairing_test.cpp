@@ -149,7 +149,7 @@ TEST(AxisFairing, ATurnRoundBoxWallsStandsOffAtTheCornersNeverTowardsThePart) {
   const auto to_part = distance_to_mesh(part, r.points);
   double largest = 0;
   for (size_t i = 0; i < r.points.size(); ++i) {
-    ASSERT_GE(to_part[i], lm - o.standoff.tolerance_mm) << i;
+    ASSERT_GE(to_part[i], lm - 0.1 * oo.voxel_mm) << i;  // the offset mesh's own accuracy
     ASSERT_LE(to_part[i], lm + o.standoff.max_mm + 1e-6) << i;
     largest = std::max(largest, to_part[i] - lm);
   }
