@@ -251,24 +251,31 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   std::vector<Vec3> on_surface = a;      // the spline's points projected onto the surface
   std::vector<double> standoff(n, 0.0);  // and how far each is lifted off it
   const std::vector<Vec3> normals = stand_off ? vertex_normals(mesh) : std::vector<Vec3>();
-  // With room to stand off, what the surface itself holds too tight is lifted first; the
-  // smoothing then stiffens only where the curve turns too tightly within the surface.
+  // With room to stand off, the smoothing first rounds only where the curve turns too tightly
+  // within the surface (a cheap solve each); what the surface itself holds too tight is then
+  // lifted (a linear program each), and only what is still too tight is smoothed further.
   std::vector<Vec3> up;
+  bool lifted = false;  // the lift is made, once nothing turns too tightly within the surface
   std::vector<double> allowance(n, 1.0);        // share of the bender's curvature the lift may use
   std::vector<double> turn_in_surface(n, 0.0);  // |κ_g| of the on-surface curve, over k points
-  auto lift = [&]() {
+  std::vector<double> surface_bend(n, 0.0);     // |κ_n|: how the surface bends along it
+  auto measure_surface = [&]() {
     up.resize(n);
     for (size_t i = 0; i < n; ++i) {
       if (face[i] < 0) face[i] = surface.closest(on_surface[i]).face;
       up[i] = normal_at(mesh, normals, face[i], on_surface[i]);
     }
-    standoff = lift_profile(on_surface, up, h, k, target, o.standoff.max_mm, standoff, allowance);
-    for (size_t i = 0; i < n; ++i) p[i] = on_surface[i] + standoff[i] * up[i];
     const double L = h * static_cast<double>(k);
     for (size_t i = k; i + k < n; ++i) {
       const Vec3 d2 = (on_surface[i - k] - 2.0 * on_surface[i] + on_surface[i + k]) / (L * L);
       turn_in_surface[i] = (d2 - d2.dot(up[i]) * up[i]).norm();
+      surface_bend[i] = std::abs(d2.dot(up[i]));
     }
+    if (!lifted) r = radii(on_surface, k);
+  };
+  auto lift = [&]() {
+    standoff = lift_profile(on_surface, up, h, k, target, o.standoff.max_mm, standoff, allowance);
+    for (size_t i = 0; i < n; ++i) p[i] = on_surface[i] + standoff[i] * up[i];
     r = radii(p, k);
     // The developed model is first order: where the lifted curve still measures tighter than
     // aimed, the next lift allows it proportionally less curvature there.
@@ -278,7 +285,7 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
           allowance[j] =
               std::min(allowance[j], std::max(kMinAllowance, allowance[j] * r[i] / target));
   };
-  if (stand_off) lift();
+  if (stand_off) measure_surface();
   int lifts_alone = 0;     // iterations in a row that only lifted
   bool lift_done = false;  // and no more of them helps
   for (out.iterations = 0; out.iterations < o.max_iterations; ++out.iterations) {
@@ -288,14 +295,25 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
     bool tight = false, grows = false;
     for (size_t i = 0; i < n; ++i) {
       if (r[i] >= target) continue;
+      // A point turning mostly within the surface is rounded there, by the smoothing; one where
+      // the surface itself bends (an edge, a crease) is left to the lift — until the lift has
+      // done what it can: then whatever is still tight is smoothed too.
+      const bool in_surface =
+          turn_in_surface[i] * target >= 1.0 || turn_in_surface[i] >= surface_bend[i];
+      if (stand_off && !in_surface && !lift_done) {
+        if (lifted) tight = true;
+        continue;
+      }
       tight = true;
-      // Lifted, a point turns too tight within the surface only if its geodesic bend is — until
-      // the lift has done what it can: then whatever is still tight is smoothed too.
-      if (stand_off && !lift_done && turn_in_surface[i] * target < 1.0) continue;
       grows = true;
       const size_t reach = k + static_cast<size_t>(std::ceil(length[i] / h));
       const size_t lo = i > reach ? i - reach : 0, hi = std::min(n - 1, i + reach);
       for (size_t j = lo; j <= hi; ++j) grown[j] = std::max(grown[j], 1.5 * length[i]);
+    }
+    if (stand_off && !lifted && !tight) {
+      lift();
+      lifted = true;
+      continue;
     }
     if (!tight) break;
     if (stand_off && !grows) {
@@ -329,11 +347,14 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
       face[i] = hit.face;
     }
     p = on_surface;
-    if (stand_off)
-      lift();
-    else
+    if (stand_off) {
+      measure_surface();
+      if (lifted) lift();
+    } else {
       r = radii(p, k);
+    }
   }
+  if (stand_off && !lifted) lift();
   out.changed = true;
   // Stretches still tighter than the bender can go are dropped: the axis keeps its longest
   // bendable run (a point's circle reaches k points either side of it).
