@@ -37,6 +37,8 @@ add_library(spiralcool_core STATIC
   surface/boundary_distance.cpp
   surface/contours.h
   surface/contours.cpp
+  surface/rounded_levels.h
+  surface/rounded_levels.cpp
   surface/decomposition.h
   surface/decomposition.cpp
   surface/spiral.h

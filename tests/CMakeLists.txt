@@ -22,6 +22,7 @@ add_executable(core_tests
   core/samples/parts_test.cpp
   core/surface/boundary_distance_test.cpp
   core/surface/contours_test.cpp
+  core/surface/rounded_levels_test.cpp
   core/surface/decomposition_test.cpp
   core/surface/spiral_test.cpp
   core/surface/winding_spiral_test.cpp

@@ -43,6 +43,23 @@ std::vector<double> radii(const std::vector<Vec3>& p, size_t k) {
   return r;
 }
 
+/// radii() of a polyline whose points are not evenly spaced: measured on it resampled at `step`,
+/// each point taking the value nearest its own arc length.
+std::vector<double> radii_along(const std::vector<Vec3>& p, double step, size_t k) {
+  const std::vector<Vec3> even = resampled(p, step);
+  const std::vector<double> r_even = radii(even, k);
+  const std::vector<double> s = arc_lengths(p);
+  const double spacing = s.back() / static_cast<double>(even.size() - 1);
+  std::vector<double> r(p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    const size_t j = static_cast<size_t>(std::lround(s[i] / std::max(spacing, 1e-12)));
+    // The worst of the two even points either side, so no tight stretch falls between them.
+    const size_t lo = j > 0 ? j - 1 : 0, hi = std::min(even.size() - 1, j + 1);
+    r[i] = std::min({r_even[lo], r_even[std::min(j, hi)], r_even[hi]});
+  }
+  return r;
+}
+
 size_t scale_steps(double scale, double step) {
   return std::max<size_t>(1, static_cast<size_t>(std::lround(scale / step)));
 }
@@ -83,6 +100,11 @@ constexpr double kLiftBendCost = 200.0;
 constexpr double kLiftWindowRadii = 3.0;
 /// Linear programs per lift: each takes the slope and height of the last into the curvature.
 constexpr int kLiftPasses = 4;
+/// Share of the distance to where the normals of a valley meet that a lift may reach.
+constexpr double kMaxFocalShare = 0.5;
+/// How far above the surface a smoothed point must lie before it is left there (mm): a chord
+/// across a valley stands that much off, a smooth surface's hollows do not.
+constexpr double kValleyChordFloorMm = 0.5;
 /// The least share of the bender's curvature a point's lift is held to after corrections.
 constexpr double kMinAllowance = 0.5;
 
@@ -90,8 +112,8 @@ constexpr double kMinAllowance = 0.5;
 /// at an end that lies inside the axis, and
 /// lo ≤ h'' ≤ hi in between, 0 ≤ h ≤ max_mm; the curvature bounds are soft at kCurvatureSlackCost.
 void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, double step,
-                 double max_mm, size_t from, size_t to, bool flat_start, bool flat_end,
-                 std::vector<double>& h) {
+                 const std::vector<double>& ceiling, size_t from, size_t to, bool flat_start,
+                 bool flat_end, std::vector<double>& h) {
   const int nh = static_cast<int>(to - from);
   const int rows = nh - 2;
   if (rows <= 0) return;
@@ -101,7 +123,7 @@ void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, d
   std::vector<double> col_lo(cols, 0.0), col_hi(cols, COIN_DBL_MAX), cost(cols, 0.0);
   for (int j = 0; j < nh; ++j) {
     // Inside the axis the lift starts and ends flat on the surface: h = 0 at two points.
-    col_hi[j] = ((flat_start && j <= 1) || (flat_end && j >= nh - 2)) ? 0.0 : max_mm;
+    col_hi[j] = ((flat_start && j <= 1) || (flat_end && j >= nh - 2)) ? 0.0 : ceiling[from + j];
     cost[j] = 1.0;
   }
   for (int j = nh; j < nh + 2 * rows; ++j) cost[j] = kCurvatureSlackCost;
@@ -138,7 +160,9 @@ void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, d
   lp.dual();
   if (lp.status() != 0) return;  // no lift from this window
   const double* x = lp.primalColumnSolution();
-  for (int j = 0; j < nh; ++j) h[from + static_cast<size_t>(j)] = std::clamp(x[j], 0.0, max_mm);
+  for (int j = 0; j < nh; ++j)
+    h[from + static_cast<size_t>(j)] =
+        std::clamp(x[j], 0.0, ceiling[from + static_cast<size_t>(j)]);
 }
 
 /// The lift h ∈ [0, max] of an on-surface curve b along its outward normals n that keeps its
@@ -151,7 +175,8 @@ void lift_window(const std::vector<double>& lo, const std::vector<double>& hi, d
 /// are measured over k points, as the radius is. Only windows round the points that need it are
 /// solved; h = 0 elsewhere.
 std::vector<double> lift_profile(const std::vector<Vec3>& b, const std::vector<Vec3>& n,
-                                 double step, size_t k, double radius, double max_mm,
+                                 double step, size_t k, double radius,
+                                 const std::vector<double>& room,
                                  const std::vector<double>& previous,
                                  const std::vector<double>& allowance) {
   const size_t m = b.size();
@@ -171,6 +196,11 @@ std::vector<double> lift_profile(const std::vector<Vec3>& b, const std::vector<V
     kn[i] = kn[k], c[i] = c[k];
     kn[m - 1 - i] = kn[m - 1 - k], c[m - 1 - i] = c[m - 1 - k];
   }
+  // Where the surface bends towards its normal (a valley, a crease seen from above), the normals
+  // meet at the distance 1/κ_n: a lift beyond it would fold the curve over itself.
+  std::vector<double> ceiling = room;
+  for (size_t i = 0; i < m; ++i)
+    if (kn[i] > 0) ceiling[i] = std::min(room[i], kMaxFocalShare / kn[i]);
   const size_t reach = static_cast<size_t>(std::ceil(kLiftWindowRadii * radius / step));
   for (int pass = 0; pass < kLiftPasses; ++pass) {
     // Developed along b, the lifted curve b + h n has the curvature
@@ -193,7 +223,7 @@ std::vector<double> lift_profile(const std::vector<Vec3>& b, const std::vector<V
       while (last + 1 < needing.size() && needing[last + 1] - needing[last] <= 2 * reach) ++last;
       const size_t from = needing[g] > reach ? needing[g] - reach : 0;
       const size_t to = std::min(m, needing[last] + reach + 1);
-      lift_window(lo, hi, step, max_mm, from, to, from > 0, to < m, next);
+      lift_window(lo, hi, step, ceiling, from, to, from > 0, to < m, next);
       g = last + 1;
     }
     h = std::move(next);
@@ -248,7 +278,12 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   const bool stand_off = o.standoff.active();
   const double max_length = o.max_length_radii * o.bend_radius_mm;
-  std::vector<Vec3> on_surface = a;      // the spline's points projected onto the surface
+  std::vector<Vec3> on_surface = a;  // the spline's points projected onto the surface
+  // The curve the lift starts from: on the surface, or above it where the smoothing cut across a
+  // valley (a chord on the far side from the part is allowed as it is), by `above`.
+  std::vector<Vec3> base = a;
+  std::vector<double> above(n, 0.0);
+
   std::vector<double> standoff(n, 0.0);  // and how far each is lifted off it
   const std::vector<Vec3> normals = stand_off ? vertex_normals(mesh) : std::vector<Vec3>();
   // With room to stand off, the smoothing first rounds only where the curve turns too tightly
@@ -267,16 +302,18 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
     }
     const double L = h * static_cast<double>(k);
     for (size_t i = k; i + k < n; ++i) {
-      const Vec3 d2 = (on_surface[i - k] - 2.0 * on_surface[i] + on_surface[i + k]) / (L * L);
+      const Vec3 d2 = (base[i - k] - 2.0 * base[i] + base[i + k]) / (L * L);
       turn_in_surface[i] = (d2 - d2.dot(up[i]) * up[i]).norm();
       surface_bend[i] = std::abs(d2.dot(up[i]));
     }
-    if (!lifted) r = radii(on_surface, k);
+    if (!lifted) r = radii(base, k);
   };
   auto lift = [&]() {
-    standoff = lift_profile(on_surface, up, h, k, target, o.standoff.max_mm, standoff, allowance);
-    for (size_t i = 0; i < n; ++i) p[i] = on_surface[i] + standoff[i] * up[i];
-    r = radii(p, k);
+    std::vector<double> room(n);
+    for (size_t i = 0; i < n; ++i) room[i] = o.standoff.max_mm - above[i];
+    standoff = lift_profile(base, up, h, k, target, room, standoff, allowance);
+    for (size_t i = 0; i < n; ++i) p[i] = base[i] + standoff[i] * up[i];
+    r = radii_along(p, h, k);  // lifted points lie farther apart than on the surface
     // The developed model is first order: where the lifted curve still measures tighter than
     // aimed, the next lift allows it proportionally less curvature there.
     for (size_t i = 0; i < n; ++i)
@@ -345,8 +382,15 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
       const auto hit = surface.closest(q);
       on_surface[i] = hit.point;
       face[i] = hit.face;
+      base[i] = hit.point;
+      if (!stand_off) continue;
+      const Vec3 normal = normal_at(mesh, normals, hit.face, hit.point);
+      // A smooth surface's own valleys leave the spline a hair above it: that stays on it.
+      above[i] =
+          std::clamp((q - hit.point).dot(normal) - kValleyChordFloorMm, 0.0, o.standoff.max_mm);
+      base[i] += above[i] * normal;
     }
-    p = on_surface;
+    p = base;
     if (stand_off) {
       measure_surface();
       if (lifted) lift();
@@ -357,7 +401,9 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   if (stand_off && !lifted) lift();
   out.changed = true;
   // Stretches still tighter than the bender can go are dropped: the axis keeps its longest
-  // bendable run (a point's circle reaches k points either side of it).
+  // bendable run (a point's circle reaches k points either side of it). Where the axis is
+  // lifted, its points lie farther apart than on the surface: measured along its own length.
+  if (stand_off) r = radii_along(p, h, k);
   std::vector<char> bad(n, 0);
   for (size_t i = 0; i < n; ++i)
     if (r[i] < o.bend_radius_mm)
@@ -382,11 +428,13 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
     r = std::vector<double>(r.begin() + best_from, r.begin() + best_to);
     face = std::vector<int>(face.begin() + best_from, face.begin() + best_to);
     standoff = std::vector<double>(standoff.begin() + best_from, standoff.begin() + best_to);
+    above = std::vector<double>(above.begin() + best_from, above.begin() + best_to);
     on_surface = std::vector<Vec3>(on_surface.begin() + best_from, on_surface.begin() + best_to);
     a = std::vector<Vec3>(a.begin() + best_from, a.begin() + best_to);
   }
   out.tightest_radius_mm = *std::min_element(r.begin(), r.end());
   out.standoff_mm = standoff;
+  for (size_t i = 0; i < standoff.size(); ++i) out.standoff_mm[i] += above[i];
   out.points = p;
   const size_t m = p.size();
   out.bdm.assign(m, 0.0);

@@ -364,6 +364,7 @@ std::vector<ContourLevel> spiral_levels(const Mesh& mesh, const std::vector<doub
       const double height = o.min_island_height();
       const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
                            .count_at_least(level.value, height);
+      if (real > 1 && o.end_at_branch) break;
       if (real > 1)
         throw DesignError("the contour at boundary distance " + short_number(level.value) +
                           " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +

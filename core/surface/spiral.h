@@ -43,6 +43,9 @@ struct SpiralOptions {
   /// Extra loops of a level around islands lower than this above it are ignored (BDM ripples);
   /// none: W / 4, the decomposition's rule (DecompositionOptions::min_height_fraction).
   std::optional<double> min_island_height_mm;
+  /// At a level with more than one real loop the spiral ends on the level before it, instead of
+  /// refusing the surface (a field other than the BDM may branch where the BDM does not).
+  bool end_at_branch = false;
   /// The margin as used: margin_mm, or W / 2.
   double margin() const { return margin_mm.value_or(0.5 * pitch_mm); }
   /// The island height as used: min_island_height_mm, or W / 4.

@@ -8,6 +8,7 @@
 #include "core/stage_timer.h"
 #include "core/surface/fermat.h"
 #include "core/surface/ring_path.h"
+#include "core/surface/rounded_levels.h"
 
 namespace spiralcool {
 
@@ -152,6 +153,7 @@ class RegionCandidates {
       const SpiralResult s = spiral(mesh, region_.bdm, o_.spiral);
       spiral_end_ = s.end;
       if (!s.points.empty() && s.turns() > 0) add(s, "drag");
+      if (o_.spiral.bend_radius_mm > 0) add_rounded(found);
     }
     // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
     // for a channel, whichever linking lays it.
@@ -210,6 +212,28 @@ class RegionCandidates {
     a.min_self_distance_mm = min_nonadjacent_distance(a.points);
     a.coverage_share = coverage(mesh, region_.bdm, {a.points}, ranking_).share();
     return a;
+  }
+
+  /// §3's spiral on the BDM's levels rounded to the bend radius: every turn bendable where the
+  /// plain levels have corners, none given up but those with no room for the radius.
+  void add_rounded(std::vector<ChannelAxis>& found) {
+    const Mesh& mesh = region_.mesh.mesh;
+    RoundedLevelsOptions ro;
+    ro.radius_mm = FairingOptions().margin * o_.spiral.bend_radius_mm;  // as the fairing aims
+    const RoundedLevels rounded = rounded_levels(mesh, region_.bdm, ro);
+    SpiralOptions so = o_.spiral;
+    so.bend_radius_mm = 0;  // the levels are bendable in the surface; the fairing does the rest
+    so.end_at_branch = true;
+    const SpiralResult s = spiral(mesh, rounded.field, so);
+    if (s.points.empty() || s.turns() == 0) return;
+    ChannelAxis a = axis_from(s);
+    // Measured on the region's own map, as every other candidate is.
+    for (size_t i = 0; i < s.points.size(); ++i)
+      a.bdm[i] = interpolate(mesh, region_.bdm, mesh.face_handle(s.points[i].face),
+                             s.points[i].barycentric);
+    a.turns = s.turns();
+    a.end = s.end;
+    found.push_back(measure(std::move(a), "drag, rounded levels"));
   }
 
   const Region& region_;

@@ -254,3 +254,25 @@ TEST(SurfacePipeline, ARegionNarrowerThanTwoBendRadiiSaysSo) {
   o.spiral.bend_radius_mm = 0;
   EXPECT_EQ(design_surface(m, o).outcomes[0].status, "channel");
 }
+
+TEST(SurfacePipeline, ASquaresTurnsAreRoundedToTheBenderInsteadOfEndingAtTheFirstCorner) {
+  // A 200 mm square at W = 20: its levels are squares with sharp corners, so §3's spiral with a
+  // bender of radius 36 stops at the first corner (5 % coverage). On the levels rounded to the
+  // radius every turn whose square has room for the fillets is kept: three turns, the innermost
+  // on the level of side 100, and no stretch tighter than the bender.
+  const Mesh m = make_square(200.0, {2.5, 0.2, 11});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.spiral.bend_radius_mm = 36.0;
+  o.linking = Linking::kDrag;
+  const SurfaceDesign d = design_surface(m, o);
+  ASSERT_EQ(d.channels.size(), 1u);
+  const ChannelAxis& c = d.channels[0];
+  EXPECT_EQ(c.linking, "drag, rounded levels");
+  EXPECT_GE(c.turns, 3);
+  EXPECT_GE(c.tightest_radius_mm, 36.0);
+  EXPECT_GE(c.turn_separation_mm, 0.9 * 20.0);
+  EXPECT_GT(d.coverage.share(), 0.6);
+  // Every point on the square (no standoff room: a surface alone).
+  for (const Vec3& p : c.points) EXPECT_NEAR(p.z(), 0.0, 1e-9);
+}
