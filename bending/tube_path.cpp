@@ -53,7 +53,7 @@ LraTable lra_from_path(const TubePath& p) {
     LraRow row;
     row.bend = static_cast<int>(i);
     row.l = seg[i] - t[i - 1] - (i <= n ? t[i] : 0.0);
-    if (row.l < -1e-9)
+    if (row.l < -1e-6)  // a micrometre: rounding in the legs' own construction
       throw InputError(point_name(i) + ": the bends at both ends of this straight overlap by " +
                        std::to_string(-row.l) + " mm");
     row.l = std::max(row.l, 0.0);

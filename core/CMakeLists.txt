@@ -30,6 +30,8 @@ add_library(spiralcool_core STATIC
   mold/mold_halves.cpp
   mold/keep_outs.h
   mold/keep_outs.cpp
+  mold/crease_split.h
+  mold/crease_split.cpp
   mold/part_pipeline.h
   mold/part_pipeline.cpp
   # surface/: boundary distance, contours, decomposition, spirals, fairing, axis measures

@@ -242,7 +242,8 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
                       {"narrow_piece_area_mm2", num(d.narrow_piece_area_mm2)},
                       {"block", d.block},
                       {"keep_out_faces", d.keep_out_faces},
-                      {"keep_out_area_mm2", num(d.keep_out_area_mm2)}};
+                      {"keep_out_area_mm2", num(d.keep_out_area_mm2)},
+                      {"crease_cut_mm", num(d.crease_cut_mm)}};
   json surfaces = json::array(), channels = json::array(), checks = json::array();
   json coverage = json::object();
   std::map<std::string, double> timing;

@@ -17,6 +17,7 @@ add_executable(core_tests
   core/mold/offset_surface_test.cpp
   core/mold/mold_halves_test.cpp
   core/mold/keep_outs_test.cpp
+  core/mold/crease_split_test.cpp
   core/mold/part_pipeline_test.cpp
   core/samples/shapes_test.cpp
   core/samples/parts_test.cpp

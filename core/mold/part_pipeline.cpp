@@ -8,6 +8,7 @@
 #include "core/format.h"
 #include "core/mesh/closest_point.h"
 #include "core/mesh/submesh.h"
+#include "core/mold/crease_split.h"
 #include "core/stage_timer.h"
 #include "core/union_find.h"
 
@@ -105,6 +106,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   const double depth_tolerance_mm = o.standoff_tolerance_voxels * oo.voxel_mm;
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   std::vector<WorkingSurface> candidates;
+  int pieces = 0;  // the halves' connected pieces, numbered over both
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
     // An ejector pin runs into one half only: the core, for the usual direction −draw.
     std::vector<KeepOut> zones;
@@ -118,9 +120,29 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       half->mesh = std::move(cut.mesh);
     }
     for (Mesh& piece : pieces_of(half->mesh)) {
+      // Cut along its tight creases, the piece is a second variant; the one that covers more
+      // of the part is kept below.
+      if (o.split_creases && so.spiral.bend_radius_mm > 0) {
+        CreaseSplitOptions co;
+        co.draw = o.halves.draw;
+        co.bend_radius_mm = so.spiral.bend_radius_mm;
+        CreaseSplit split = split_at_creases(piece, co);
+        if (split.pieces.size() > 1) {
+          for (Mesh& m : split.pieces) {
+            WorkingSurface s;
+            s.half = half->name;
+            s.mesh = std::move(m);
+            s.piece = pieces;
+            s.split = true;
+            s.crease_cut_mm = split.cut_length_mm;
+            candidates.push_back(std::move(s));
+          }
+        }
+      }
       WorkingSurface s;
       s.half = half->name;
       s.mesh = std::move(piece);
+      s.piece = pieces++;
       candidates.push_back(std::move(s));
     }
     half->mesh = Mesh();
@@ -130,6 +152,30 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   tbb::parallel_for(size_t(0), candidates.size(), [&](size_t i) {
     candidates[i].design = design_surface(candidates[i].mesh, so);
   });
+  // Per piece, whole or cut along its creases: the variant whose channels cover more area (the
+  // whole on a tie). Areas, not shares: the cut takes the crease's band out of what counts.
+  {
+    std::vector<double> covered_whole(pieces, 0.0), covered_split(pieces, 0.0), cut(pieces, 0.0);
+    for (const WorkingSurface& s : candidates) {
+      (s.split ? covered_split : covered_whole)[s.piece] += s.design.coverage.covered_area_mm2;
+      if (s.split) cut[s.piece] = s.crease_cut_mm;
+    }
+    for (int p = 0; p < pieces; ++p)
+      if (covered_split[p] > covered_whole[p]) d.crease_cut_mm += cut[p];
+    std::vector<WorkingSurface> kept_variants;
+    for (WorkingSurface& s : candidates) {
+      const bool split_wins = covered_split[s.piece] > covered_whole[s.piece];
+      if (s.split != split_wins) continue;
+      kept_variants.push_back(std::move(s));
+    }
+    // Within a half, largest first, as the pieces were.
+    std::stable_sort(kept_variants.begin(), kept_variants.end(),
+                     [](const WorkingSurface& a, const WorkingSurface& b) {
+                       if (a.half != b.half) return a.half == "cavity";
+                       return a.design.area_mm2 > b.design.area_mm2;
+                     });
+    candidates = std::move(kept_variants);
+  }
   int kept = 0;
   std::string last_half;
   for (WorkingSurface& s : candidates) {

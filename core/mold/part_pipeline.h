@@ -39,6 +39,10 @@ struct PartPipelineOptions {
   /// How far inside the offset (towards the part) a channel point may lie: the offset mesh's own
   /// accuracy, as a share of its voxel.
   double standoff_tolerance_voxels = 0.1;
+  /// Cut the working surfaces where they turn from top to wall more tightly than the bend radius
+  /// (crease_split.h): a channel on the top and one round the walls instead of a spiral climbing
+  /// the edge.
+  bool split_creases = true;
 };
 
 /// One connected working surface: a piece of a mould half, with its design.
@@ -47,6 +51,9 @@ struct WorkingSurface {
   std::string half;  ///< "cavity" or "core"
   Mesh mesh;
   SurfaceDesign design;
+  int piece = 0;             ///< the connected piece of its half it is, or was cut from
+  bool split = false;        ///< cut from it along tight creases (crease_split.h)
+  double crease_cut_mm = 0;  ///< the length of that piece's cut (the same on each of its parts)
 };
 
 struct PartDesign {
@@ -60,7 +67,8 @@ struct PartDesign {
   std::array<double, 6> block{};  ///< the mould block used (given, or the part's box + margin)
   int keep_out_faces = 0;         ///< faces cut out by keep-out zones, over both halves
   double keep_out_area_mm2 = 0;
-  int narrow_pieces = 0;  ///< pieces of a half nowhere wider than the margin: no surface
+  double crease_cut_mm = 0;  ///< length of the working surfaces' tight creases cut (both halves)
+  int narrow_pieces = 0;     ///< pieces of a half nowhere wider than the margin: no surface
   double narrow_piece_area_mm2 = 0;
   std::vector<WorkingSurface> surfaces;
   /// Every channel of every surface, ids "cavity-1", "cavity-2", "core-1" … in surface order.

@@ -1,0 +1,121 @@
+#include "core/mold/crease_split.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+
+#include "core/mesh/submesh.h"
+#include "core/union_find.h"
+
+namespace spiralcool {
+
+namespace {
+
+/// Distance from every face to the nearest face in `sources`, along the face-adjacency graph
+/// (centroid to centroid).
+std::vector<double> face_distance(const Mesh& mesh, const std::vector<Vec3>& centroid,
+                                  const std::vector<char>& sources) {
+  const size_t n = mesh.n_faces();
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (size_t f = 0; f < n; ++f)
+    if (sources[f]) d[f] = 0, heap.emplace(0.0, static_cast<int>(f));
+  while (!heap.empty()) {
+    const auto [df, f] = heap.top();
+    heap.pop();
+    if (df > d[f]) continue;
+    for (auto g : mesh.ff_range(mesh.face_handle(f))) {
+      const double dg = df + (centroid[g.idx()] - centroid[f]).norm();
+      if (dg < d[g.idx()]) {
+        d[g.idx()] = dg;
+        heap.emplace(dg, g.idx());
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+CreaseSplit split_at_creases(const Mesh& mesh, const CreaseSplitOptions& o) {
+  CreaseSplit out;
+  const size_t nf = mesh.n_faces();
+  const Vec3 draw = o.draw.normalized();
+  const double deg = M_PI / 180.0;
+  std::vector<Vec3> centroid(nf);
+  std::vector<double> facing(nf);  // |n · draw|: 1 on a top, 0 on a wall
+  std::vector<char> top(nf), wall(nf), flat_top(nf), flat_wall(nf);
+  for (auto f : mesh.faces()) {
+    const auto c = face_points(mesh, f);
+    centroid[f.idx()] = (c[0] + c[1] + c[2]) / 3.0;
+    facing[f.idx()] = std::abs(face_normal(mesh, f).dot(draw));
+    top[f.idx()] = facing[f.idx()] >= std::cos(o.angle_deg * deg);
+    wall[f.idx()] = !top[f.idx()];
+    flat_top[f.idx()] = facing[f.idx()] >= std::cos(o.flat_deg * deg);
+    flat_wall[f.idx()] = facing[f.idx()] <= std::sin(o.flat_deg * deg);
+  }
+  // The turn's radius at the line: the band between clearly top and clearly wall is this wide,
+  // and the normal turns (90° − 2 · flat) across it.
+  const std::vector<double> to_top = face_distance(mesh, centroid, flat_top);
+  const std::vector<double> to_wall = face_distance(mesh, centroid, flat_wall);
+  const double turned = (90.0 - 2.0 * o.flat_deg) * deg;
+  // The line: edges between a top face and a wall face, grouped into connected stretches.
+  std::vector<int> line;
+  std::vector<char> tight;
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const int a = mesh.face_handle(mesh.halfedge_handle(e, 0)).idx();
+    const int b = mesh.face_handle(mesh.halfedge_handle(e, 1)).idx();
+    if (top[a] == top[b]) continue;
+    line.push_back(e.idx());
+    const double width = std::min(to_top[a] + to_wall[a], to_top[b] + to_wall[b]);
+    tight.push_back(o.bend_radius_mm > 0 && width < turned * o.bend_radius_mm);
+  }
+  UnionFind stretch(mesh.n_vertices());
+  for (int e : line) {
+    const auto h = mesh.halfedge_handle(mesh.edge_handle(e), 0);
+    stretch.unite(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
+  }
+  std::map<int, std::pair<double, double>> length;  // per stretch: (tight, all)
+  for (size_t i = 0; i < line.size(); ++i) {
+    const auto eh = mesh.edge_handle(line[i]);
+    const auto h = mesh.halfedge_handle(eh, 0);
+    const double l = mesh.calc_edge_length(eh);
+    auto& [t, all] = length[stretch.find(mesh.from_vertex_handle(h).idx())];
+    all += l;
+    if (tight[i]) t += l;
+    out.line_length_mm += l;
+    if (tight[i]) out.tight_line_mm += l;
+  }
+  std::vector<int> cut;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const auto eh = mesh.edge_handle(line[i]);
+    const auto h = mesh.halfedge_handle(eh, 0);
+    const auto& [t, all] = length[stretch.find(mesh.from_vertex_handle(h).idx())];
+    if (t < o.min_tight_share * all) continue;
+    cut.push_back(line[i]);
+    out.cut_length_mm += mesh.calc_edge_length(eh);
+  }
+  // The pieces: faces joined across every edge that is not cut.
+  std::vector<char> is_cut(mesh.n_edges(), 0);
+  for (int e : cut) is_cut[e] = 1;
+  UnionFind piece(nf);
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e) || is_cut[e.idx()]) continue;
+    piece.unite(mesh.face_handle(mesh.halfedge_handle(e, 0)).idx(),
+                mesh.face_handle(mesh.halfedge_handle(e, 1)).idx());
+  }
+  std::map<int, std::vector<int>> by_root;
+  for (auto f : mesh.faces()) by_root[piece.find(f.idx())].push_back(f.idx());
+  for (auto& [root, faces] : by_root) out.pieces.push_back(extract_submesh(mesh, faces).mesh);
+  std::stable_sort(out.pieces.begin(), out.pieces.end(), [](const Mesh& a, const Mesh& b) {
+    return surface_area(a) > surface_area(b);
+  });
+  return out;
+}
+
+}  // namespace spiralcool
