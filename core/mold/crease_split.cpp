@@ -112,9 +112,8 @@ CreaseSplit split_at_creases(const Mesh& mesh, const CreaseSplitOptions& o) {
   std::map<int, std::vector<int>> by_root;
   for (auto f : mesh.faces()) by_root[piece.find(f.idx())].push_back(f.idx());
   for (auto& [root, faces] : by_root) out.pieces.push_back(extract_submesh(mesh, faces).mesh);
-  std::stable_sort(out.pieces.begin(), out.pieces.end(), [](const Mesh& a, const Mesh& b) {
-    return surface_area(a) > surface_area(b);
-  });
+  std::stable_sort(out.pieces.begin(), out.pieces.end(),
+                   [](const Mesh& a, const Mesh& b) { return surface_area(a) > surface_area(b); });
   return out;
 }
 

@@ -30,10 +30,10 @@ struct CreaseSplitOptions {
 };
 
 struct CreaseSplit {
-  std::vector<Mesh> pieces;       ///< the surface's pieces after the cut, largest first
-  double cut_length_mm = 0;       ///< length of the line cut
-  double tight_line_mm = 0;       ///< length of the line where the turn is tighter than R
-  double line_length_mm = 0;      ///< length of the whole line at angle_deg
+  std::vector<Mesh> pieces;   ///< the surface's pieces after the cut, largest first
+  double cut_length_mm = 0;   ///< length of the line cut
+  double tight_line_mm = 0;   ///< length of the line where the turn is tighter than R
+  double line_length_mm = 0;  ///< length of the whole line at angle_deg
 };
 
 /// Cuts `mesh` along its tight creases (see the file comment). A surface without one comes back

@@ -29,7 +29,7 @@ bool keep_out_in_half(const KeepOut& z, const Vec3& draw, int side) {
 }
 
 KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
-                         double tube_radius_mm) {
+                         double tube_radius_mm, const KeepOutLayout& layout) {
   for (const KeepOut& z : zones) {
     if (z.kind == KeepOut::Kind::kCylinder) {
       if (!(z.direction.norm() > 0)) throw InputError(z.name + ": direction must not be zero");
@@ -49,7 +49,11 @@ KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
         std::max({(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()});
     bool removed = false;
     for (size_t k = 0; k < zones.size(); ++k) {
-      const double reach = zones[k].clearance_mm + tube_radius_mm + size;
+      double reach = zones[k].clearance_mm + tube_radius_mm;
+      if (zones[k].kind == KeepOut::Kind::kCylinder)
+        reach =
+            std::max(reach, layout.bend_radius_mm - layout.margin_mm - 0.5 * zones[k].diameter_mm);
+      reach += size;
       bool hit = false;
       for (const Vec3& p : c) hit = hit || distance_to_keep_out(zones[k], p) < reach;
       if (hit) {

@@ -43,10 +43,18 @@ double distance_to_keep_out(const KeepOut& zone, const Vec3& p);
 /// into (both when it lies in the parting plane), a box cuts both.
 bool keep_out_in_half(const KeepOut& zone, const Vec3& draw, int side);
 
+/// What the layout needs round a pin: a channel's first turn round a cylinder runs margin_mm
+/// outside the cut, and must bend there at bend_radius_mm, so a cylinder's cut reaches at least
+/// bend_radius_mm − margin_mm from its axis (a tube cannot wrap a pin tighter than it bends).
+struct KeepOutLayout {
+  double bend_radius_mm = 0;
+  double margin_mm = 0;
+};
+
 /// Cuts the zones out of the surface; tube_radius_mm is the tube's outer radius.
 /// \throw InputError for a cylinder with a zero direction or a non-positive diameter, or a box
 /// whose minimum is not below its maximum.
 KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
-                         double tube_radius_mm);
+                         double tube_radius_mm, const KeepOutLayout& layout = {});
 
 }  // namespace spiralcool

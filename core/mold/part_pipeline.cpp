@@ -10,6 +10,7 @@
 #include "core/mesh/submesh.h"
 #include "core/mold/crease_split.h"
 #include "core/stage_timer.h"
+#include "core/surface/axis_fairing.h"
 #include "core/union_find.h"
 
 namespace spiralcool {
@@ -114,7 +115,10 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
     for (const KeepOut& z : o.keep_outs)
       if (keep_out_in_half(z, o.halves.draw, side)) zones.push_back(z);
     if (!zones.empty()) {
-      KeepOutCut cut = cut_keep_outs(half->mesh, zones, o.tube_radius_mm);
+      KeepOutLayout layout;
+      layout.bend_radius_mm = FairingOptions().margin * so.spiral.bend_radius_mm;
+      layout.margin_mm = so.spiral.margin();
+      KeepOutCut cut = cut_keep_outs(half->mesh, zones, o.tube_radius_mm, layout);
       d.keep_out_faces += cut.removed_faces;
       d.keep_out_area_mm2 += cut.removed_area_mm2;
       half->mesh = std::move(cut.mesh);

@@ -83,3 +83,36 @@ TEST(KeepOuts, APinEndsInAFlatDiskAndRunsIntoOneHalf) {
   box.kind = KeepOut::Kind::kBox;
   EXPECT_TRUE(keep_out_in_half(box, draw, +1) && keep_out_in_half(box, draw, -1));
 }
+
+TEST(KeepOuts, APinIsCutWideEnoughForATurnRoundItToBend) {
+  // A Ø 6 pin with clearance 3 and a 12 mm tube reaches 12 mm from its axis. A turn round it runs
+  // the margin (10) outside the cut and bends at 39 at the tightest: the cut reaches 29 from the
+  // axis, and a box keep-out is cut as before.
+  const Mesh plate = make_square(200.0, {2.5, 0.25, 3});
+  KeepOut pin;
+  pin.name = "ejector pin 1";
+  pin.at = Vec3(100, 100, 10);
+  pin.direction = Vec3(0, 0, -1);
+  pin.diameter_mm = 6;
+  pin.clearance_mm = 3;
+  KeepOut box;
+  box.kind = KeepOut::Kind::kBox;
+  box.name = "keep-out 1";
+  box.lo = Vec3(10, 10, -5);
+  box.hi = Vec3(30, 30, 5);
+  KeepOutLayout layout;
+  layout.bend_radius_mm = 39;
+  layout.margin_mm = 10;
+  const KeepOutCut plain = cut_keep_outs(plate, {pin, box}, 6.0);
+  const KeepOutCut wide = cut_keep_outs(plate, {pin, box}, 6.0, layout);
+  EXPECT_EQ(wide.faces_per_zone[1], plain.faces_per_zone[1]);
+  auto nearest = [&](const Mesh& m) {
+    double d = INFINITY;
+    for (auto v : m.vertices()) d = std::min(d, (m.point(v) - pin.at).head<2>().norm());
+    return d;
+  };
+  EXPECT_GE(nearest(plain.mesh), 12.0);
+  EXPECT_LT(nearest(plain.mesh), 12.0 + 6.0);  // faces within reach + their size go
+  EXPECT_GE(nearest(wide.mesh), 29.0);
+  EXPECT_LT(nearest(wide.mesh), 29.0 + 6.0);
+}
