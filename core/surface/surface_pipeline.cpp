@@ -1,5 +1,7 @@
 #include "core/surface/surface_pipeline.h"
 
+#include <tbb/parallel_for.h>
+
 #include <memory>
 #include <optional>
 
@@ -113,25 +115,29 @@ class RegionCandidates {
   std::vector<ChannelAxis> lay() {
     std::vector<ChannelAxis> found;
     const Mesh& mesh = region_.mesh.mesh;
+    // Candidates are laid first and then faired and measured side by side (flush): each on its
+    // own, so the results are the same on any number of threads.
+    std::vector<std::pair<ChannelAxis, const char*>> pending;
     if (o_.pattern == Pattern::kFermat) {
       auto add = [&](const FermatResult& f, const char* linking) {
         if (!f.made()) return;
         ChannelAxis a = axis_from(f);
         a.turns = f.turns;
         a.end = SpiralEnd::kFermatCentre;
-        found.push_back(measure(std::move(a), linking));
+        pending.emplace_back(std::move(a), linking);
       };
       if (o_.linking != Linking::kWinding)
         add(fermat(mesh, region_.bdm, o_.spiral), "fermat, drag");
       if (o_.linking != Linking::kDrag)
         add(winding_fermat(mesh, region_.bdm, o_.spiral), "fermat, winding");
+      flush(pending, found);
       return found;
     }
     auto add = [&](const SpiralResult& s, const char* linking) {
       ChannelAxis a = axis_from(s);
       a.turns = s.turns();
       a.end = s.end;
-      found.push_back(measure(std::move(a), linking));
+      pending.emplace_back(std::move(a), linking);
     };
     // The ring path with a spur into the peak, and without one where that differs.
     auto add_rings = [&] {
@@ -147,13 +153,18 @@ class RegionCandidates {
     // Round a hole left uncut only a ring path runs; with kRings, everywhere.
     if (region_.rings || o_.linking == Linking::kRings) {
       add_rings();
+      flush(pending, found);
       return found;
     }
     if (o_.linking != Linking::kWinding) {
       const SpiralResult s = spiral(mesh, region_.bdm, o_.spiral);
       spiral_end_ = s.end;
       if (!s.points.empty() && s.turns() > 0) add(s, "drag");
-      if (o_.spiral.bend_radius_mm > 0) add_rounded(found);
+      if (o_.spiral.bend_radius_mm > 0) {
+        std::optional<ChannelAxis> rounded = rounded_candidate();
+        if (rounded) pending.emplace_back(std::move(*rounded), "drag, rounded levels");
+      }
+      flush(pending, found);
     }
     // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
     // for a channel, whichever linking lays it.
@@ -176,16 +187,16 @@ class RegionCandidates {
         if (s.turns() > 0 && s.length_mm > kMinWindingLengthPitches * W_) add(s, names[k]);
       }
       if (o_.linking == Linking::kBest) add_rings();
+      flush(pending, found);
     }
     return found;
   }
 
  private:
-  ChannelAxis measure(ChannelAxis a, const char* linking) {
+  ChannelAxis measure(ChannelAxis a, const char* linking) const {
     a.linking = linking;
     const Mesh& mesh = region_.mesh.mesh;
     if (o_.spiral.bend_radius_mm > 0) {
-      if (!on_region_) on_region_ = std::make_unique<ClosestPointQuery>(mesh);
       FairingOptions fo;
       fo.bend_radius_mm = o_.spiral.bend_radius_mm;
       fo.standoff = o_.standoff;
@@ -214,9 +225,22 @@ class RegionCandidates {
     return a;
   }
 
+  /// The candidates laid, faired and measured in parallel, appended to `found` in their order.
+  void flush(std::vector<std::pair<ChannelAxis, const char*>>& pending,
+             std::vector<ChannelAxis>& found) {
+    if (o_.spiral.bend_radius_mm > 0 && !on_region_ && !pending.empty())
+      on_region_ = std::make_unique<ClosestPointQuery>(region_.mesh.mesh);
+    std::vector<ChannelAxis> done(pending.size());
+    tbb::parallel_for(size_t(0), pending.size(), [&](size_t i) {
+      done[i] = measure(std::move(pending[i].first), pending[i].second);
+    });
+    for (ChannelAxis& a : done) found.push_back(std::move(a));
+    pending.clear();
+  }
+
   /// §3's spiral on the BDM's levels rounded to the bend radius: every turn bendable where the
   /// plain levels have corners, none given up but those with no room for the radius.
-  void add_rounded(std::vector<ChannelAxis>& found) {
+  std::optional<ChannelAxis> rounded_candidate() const {
     const Mesh& mesh = region_.mesh.mesh;
     RoundedLevelsOptions ro;
     ro.radius_mm = FairingOptions().margin * o_.spiral.bend_radius_mm;  // as the fairing aims
@@ -225,7 +249,7 @@ class RegionCandidates {
     so.bend_radius_mm = 0;  // the levels are bendable in the surface; the fairing does the rest
     so.end_at_branch = true;
     const SpiralResult s = spiral(mesh, rounded.field, so);
-    if (s.points.empty() || s.turns() == 0) return;
+    if (s.points.empty() || s.turns() == 0) return std::nullopt;
     ChannelAxis a = axis_from(s);
     // Measured on the region's own map, as every other candidate is.
     for (size_t i = 0; i < s.points.size(); ++i)
@@ -233,7 +257,7 @@ class RegionCandidates {
                              s.points[i].barycentric);
     a.turns = s.turns();
     a.end = s.end;
-    found.push_back(measure(std::move(a), "drag, rounded levels"));
+    return a;
   }
 
   const Region& region_;
@@ -241,7 +265,7 @@ class RegionCandidates {
   SpiralEnd spiral_end_ = SpiralEnd::kNoContour;  // how §3's spiral ended
   double W_;
   CoverageOptions ranking_;
-  std::unique_ptr<ClosestPointQuery> on_region_;  // built once, for the first candidate faired
+  std::unique_ptr<ClosestPointQuery> on_region_;  // built once, before the first fairing
 };
 
 /// Why a region got no channel, as its status names it, with the figures behind it.
