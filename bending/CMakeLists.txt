@@ -13,6 +13,8 @@ add_library(spiralcool_bending STATIC
   machine_table.cpp
   tube_design.h
   tube_design.cpp
+  tube_suggestion.h
+  tube_suggestion.cpp
 )
 target_include_directories(spiralcool_bending PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_bending PUBLIC spiralcool_core PRIVATE TBB::tbb)

@@ -13,9 +13,11 @@
 #include "bending/channel_tubes.h"
 #include "bending/legs.h"
 #include "bending/tube_design.h"
+#include "bending/tube_suggestion.h"
 #include "cli/console.h"
 #include "cli/job_file.h"
 #include "core/errors.h"
+#include "core/format.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mold/part_pipeline.h"
 #include "core/samples/parts.h"
@@ -460,9 +462,47 @@ class Stopwatch {
   std::map<std::string, double> ms_;
 };
 
+/// Where the asked tube misses the coverage target (and the job lets it), the largest smaller
+/// standard tube that reaches it, each laid out for real; one line says what it found.
+std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& part,
+                                              const PartDesign& d, const PartPipelineOptions& o,
+                                              const Console& console) {
+  const double coverage = area_weighted_coverage(d);
+  if (!job.suggest_tube || !(coverage < o.surface.min_coverage)) return std::nullopt;
+  console.progress("coverage " + short_number(coverage, 3) + ": trying smaller standard tubes");
+  TubeSuggestionOptions so;
+  so.target = o.surface.min_coverage;
+  so.asked_od_mm = job.tube_od_mm;
+  so.min_tube_gap_mm = job.min_tube_gap_mm;
+  so.min_radius_mm = job.min_radius_mm;
+  TubeSuggestion s = suggest_tube(part.mesh, o, so);
+  s.asked_coverage = coverage;
+  s.target = so.target;
+  auto size = [](const StandardTube& t) {
+    return short_number(t.od_mm) + " × " + short_number(t.wall_mm) + " mm";
+  };
+  const std::string asked = short_number(job.tube_od_mm) + " × " + short_number(job.tube_wall_mm) +
+                            " mm tube covers " + short_number(coverage, 3);
+  if (s.suggested) {
+    console.suggestion("a " + size(s.suggested->tube) + " tube (min_clr " +
+                       short_number(s.suggested->bend_radius_mm) + " mm) covers " +
+                       short_number(s.suggested->coverage, 3) + " of the working surfaces, ≥ " +
+                       short_number(so.target, 3) + "; the " + asked);
+  } else if (!s.tried.empty()) {
+    const TubeTrial& best = *std::max_element(
+        s.tried.begin(), s.tried.end(),
+        [](const TubeTrial& a, const TubeTrial& b) { return a.coverage < b.coverage; });
+    console.suggestion("no standard tube down to " + size(s.tried.back().tube) + " reaches " +
+                       short_number(so.target, 3) + " (best " + size(best.tube) + ": " +
+                       short_number(best.coverage, 3) + "); the " + asked);
+  }
+  return s;
+}
+
 /// Everything `run` writes: tube tables, working surfaces, axes, regions, the maps and the report.
 void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart& part,
-                   const PartDesign& d, const Tubes& tubes, Stopwatch& clock) {
+                   const PartDesign& d, const Tubes& tubes,
+                   const std::optional<TubeSuggestion>& suggestion, Stopwatch& clock) {
   for (size_t i = 0; i < tubes.designs.size(); ++i)
     write_tube_tables(out, d.channels[i].id, tubes.designs[i]);
   std::vector<PlySurface> ply;
@@ -488,11 +528,10 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
                                map, map_options));
   }
   clock.lap("maps");
-  write_file(out.file("report.json"),
-             part_report(job.echo, part.source, part.mesh, d, tubes.designs, tube_options(job),
-                         tubes.routes, clock.ms())
-                     .dump(2) +
-                 "\n");
+  nlohmann::json report = part_report(job.echo, part.source, part.mesh, d, tubes.designs,
+                                      tube_options(job), tubes.routes, clock.ms());
+  if (suggestion) report["tube_suggestion"] = tube_suggestion_json(*suggestion);
+  write_file(out.file("report.json"), report.dump(2) + "\n");
 }
 
 /// Names every failed check on stderr; 1 when one failed, else 0.
@@ -528,12 +567,16 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   PartDesign design = part_design(part, options, console);
   clock.skip();  // the part pipeline times its own stages
 
+  const std::optional<TubeSuggestion> suggestion =
+      tube_suggestion(job, part, design, options, console);
+  clock.lap("tube_suggestion");
+
   console.progress("legs, tubes and bending tables");
   const Tubes tubes =
       channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
   clock.lap("tubes");
 
-  write_outputs(out, job, part, design, tubes, clock);
+  write_outputs(out, job, part, design, tubes, suggestion, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
   return failed_checks(console, design, tubes);

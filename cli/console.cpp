@@ -18,6 +18,10 @@ void Console::warning(const std::string& what) const {
   if (!quiet_) std::cerr << "warning: " << what << "\n";
 }
 
+void Console::suggestion(const std::string& what) const {
+  if (!quiet_) std::cerr << "suggestion: " << what << "\n";
+}
+
 void Console::failed(const Check& c, const std::string& surface) const {
   if (quiet_ || c.pass) return;
   const bool at_least = c.compare == Compare::kAtLeast;

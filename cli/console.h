@@ -17,6 +17,8 @@ class Console {
   void progress(const std::string& what) const;
   /// "warning: what", unless quiet.
   void warning(const std::string& what) const;
+  /// "suggestion: what", unless quiet: a change to the job that would meet a target.
+  void suggestion(const std::string& what) const;
   /// "spiralcool: check NAME [on SURFACE] [(channel C)] failed: VALUE < LIMIT", unless quiet or
   /// the check passed. `surface` is empty for a bare surface or a tube.
   void failed(const Check& check, const std::string& surface = "") const;

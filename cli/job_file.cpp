@@ -303,6 +303,9 @@ const std::vector<Key<Job>>& job_keys() {
       word<Job>("output", "dir", &Job::out_dir, "out", {}, "the output directory (--out wins)"),
       flag<Job>("output", "step", &Job::step, true, "write the STEP files"),
       flag<Job>("output", "drawings", &Job::drawings, true, "write the shop drawings"),
+      flag<Job>("output", "suggest_tube", &Job::suggest_tube, true,
+                "when coverage misses its target, lay the part out with smaller standard tubes "
+                "and name the largest that reaches it"),
   };
   return keys;
 }

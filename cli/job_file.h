@@ -84,7 +84,7 @@ struct Job {
   double clamp() const { return clamp_mm ? *clamp_mm : 3.0 * tube_od_mm; }
   // [output]
   std::string out_dir;
-  bool step, drawings;
+  bool step, drawings, suggest_tube;
 
   /// The part to run: the file, else the embedded part's name.
   const std::string& part() const { return part_file.empty() ? part_builtin : part_file; }

@@ -184,6 +184,21 @@ void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::
   for (Check c : t.checks) checks.push_back(check_json(c.on(channel)));
 }
 
+nlohmann::json tube_suggestion_json(const TubeSuggestion& s) {
+  using nlohmann::json;
+  auto trial = [](const TubeTrial& t) {
+    return json{{"od_mm", num(t.tube.od_mm)},          {"wall_mm", num(t.tube.wall_mm)},
+                {"min_clr_mm", num(t.bend_radius_mm)}, {"pitch_mm", num(t.pitch_mm)},
+                {"coverage", num(t.coverage)},         {"reaches", t.reaches}};
+  };
+  json tried = json::array();
+  for (const TubeTrial& t : s.tried) tried.push_back(trial(t));
+  return {{"asked_coverage", num(s.asked_coverage)},
+          {"target", num(s.target)},
+          {"tried", tried},
+          {"suggested", s.suggested ? trial(*s.suggested) : json(nullptr)}};
+}
+
 nlohmann::json part_report(const nlohmann::json& job, const std::string& part_source,
                            const Mesh& part, const PartDesign& d,
                            const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,

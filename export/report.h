@@ -9,6 +9,7 @@
 
 #include "bending/legs.h"
 #include "bending/tube_design.h"
+#include "bending/tube_suggestion.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mold/part_pipeline.h"
 #include "core/surface/surface_pipeline.h"
@@ -32,6 +33,9 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
                            const std::vector<TubeDesign>& tubes, const TubeOptions& tube_options,
                            const std::vector<ChannelRoute>& routes,
                            const std::map<std::string, double>& extra_timing_ms);
+
+/// The `tube_suggestion` block: the sizes tried, largest first, and the one suggested (or null).
+nlohmann::json tube_suggestion_json(const TubeSuggestion& suggestion);
 
 /// The `tube` block of a channel and its checks, as `run` and `bend` write them.
 nlohmann::json tube_block(const TubeDesign& tube, const TubeOptions& options);

@@ -44,6 +44,7 @@ add_executable(bending_tests
   bending/rotary_fit_test.cpp
   bending/legs_test.cpp
   bending/tube_design_test.cpp
+  bending/tube_suggestion_test.cpp
 )
 target_link_libraries(bending_tests PRIVATE spiralcool_bending GTest::gtest_main)
 target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})

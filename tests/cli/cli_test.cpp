@@ -568,6 +568,14 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   for (const auto& c : report["checks"]) all_pass = all_pass && c["pass"].get<bool>();
   EXPECT_EQ(r.status, all_pass ? 0 : 1);
   EXPECT_EQ(report["inputs"]["part"]["builtin"], "helmet");
+  // The 12 mm tube misses the coverage target; laid out again, a 10 × 1 tube reaches it, and
+  // run says so in one line.
+  ASSERT_TRUE(report.contains("tube_suggestion"));
+  EXPECT_EQ(report["tube_suggestion"]["suggested"]["od_mm"], 10.0);
+  EXPECT_GE(report["tube_suggestion"]["suggested"]["coverage"].get<double>(), 0.9);
+  EXPECT_LT(report["tube_suggestion"]["asked_coverage"].get<double>(), 0.9);
+  EXPECT_NE(r.err.find("suggestion: a 10 × 1 mm tube (min_clr 30 mm) covers"), std::string::npos)
+      << r.err;
   EXPECT_EQ(report["design"]["depth_mm"], 12.7);
   EXPECT_EQ(report["design"]["depth_from"], "given");
   EXPECT_NEAR(report["design"]["delta_t_c"].get<double>(), 2.59, 0.005);
@@ -1067,4 +1075,16 @@ TEST(Cli, ExitStatus3ForAnInternalFailure) {
   EXPECT_EQ(r.err.rfind("error: /proc/spiralcool/out: cannot create", 0), 0u) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists("/proc/spiralcool"));
+}
+
+TEST(Cli, SuggestTubeFalseLaysOutNoOtherTube) {
+  const fs::path job = scratch() / "no_suggestion.toml";
+  write_text(job, "[part]\nbuiltin = \"helmet\"\n[output]\nsuggest_tube = false\n");
+  const fs::path out = scratch() / "no_suggestion";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.err;  // coverage still fails
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_FALSE(report.contains("tube_suggestion"));
+  EXPECT_EQ(r.err.find("suggestion:"), std::string::npos) << r.err;
+  EXPECT_EQ(report["inputs"]["output"]["suggest_tube"], false);
 }
