@@ -51,6 +51,8 @@ add_library(spiralcool_core STATIC
   surface/fermat.cpp
   surface/ring_path.h
   surface/ring_path.cpp
+  surface/ridge_pass.h
+  surface/ridge_pass.cpp
   surface/axis_fairing.h
   surface/axis_fairing.cpp
   surface/axis_quality.h

@@ -58,6 +58,7 @@ enum class SpiralEnd {
   kMinRadius,         ///< the next turn would be tighter than bend_radius_mm
   kPeak,              ///< a last, partial turn ran from the innermost contour up to the peak
   kFermatCentre,      ///< a Fermat double spiral: both arms end on one contour, joined by an S-turn
+  kRidge,             ///< a pass along the region's ridge, from end to end (ridge_pass.h)
 };
 
 struct SpiralResult {

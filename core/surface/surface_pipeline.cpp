@@ -9,6 +9,7 @@
 #include "core/format.h"
 #include "core/stage_timer.h"
 #include "core/surface/fermat.h"
+#include "core/surface/ridge_pass.h"
 #include "core/surface/ring_path.h"
 #include "core/surface/rounded_levels.h"
 
@@ -26,6 +27,8 @@ const char* to_string(SpiralEnd end) {
       return "s-turn";
     case SpiralEnd::kMinRadius:
       return "minimum radius";
+    case SpiralEnd::kRidge:
+      return "ridge";
   }
   return "?";
 }
@@ -50,6 +53,8 @@ constexpr double kDisqualified = 2.0;
 constexpr double kWindingPlateauPitches = 0.25;
 /// The two winding fields tried with fixed boundary: an even climb, and a lane change over 3W.
 constexpr double kLaneChangePitches = 3.0;
+/// A channel shorter than this once faired is none: its two legs would be most of its tube.
+constexpr double kMinChannelPitches = 2.0;
 /// A winding spiral shorter than this is no channel (the spiral of §3 would not find room either).
 constexpr double kMinWindingLengthPitches = 2.0;
 
@@ -189,6 +194,14 @@ class RegionCandidates {
       if (o_.linking == Linking::kBest) add_rings();
       flush(pending, found);
     }
+    // A region with no channel yet, or narrower than a turn at the bender's radius, gets a pass
+    // along its ridge as a candidate too.
+    const double R = FairingOptions().margin * o_.spiral.bend_radius_mm;
+    if (o_.linking == Linking::kBest && (found.empty() || region_.max_bdm_mm < R)) {
+      const SpiralResult s = ridge_pass(mesh, region_.bdm, o_.spiral);
+      if (s.turns() > 0) add(s, "ridge pass");
+      flush(pending, found);
+    }
     return found;
   }
 
@@ -234,7 +247,8 @@ class RegionCandidates {
     tbb::parallel_for(size_t(0), pending.size(), [&](size_t i) {
       done[i] = measure(std::move(pending[i].first), pending[i].second);
     });
-    for (ChannelAxis& a : done) found.push_back(std::move(a));
+    for (ChannelAxis& a : done)
+      if (a.length_mm >= kMinChannelPitches * W_) found.push_back(std::move(a));
     pending.clear();
   }
 
