@@ -14,8 +14,7 @@ constexpr double kFreeformRadiusOds = 3.0;
 }  // namespace
 
 const std::vector<StandardTube>& standard_copper_tubes() {
-  static const std::vector<StandardTube> tubes = {
-      {6, 1}, {8, 1}, {10, 1}, {12, 1}, {15, 1}};
+  static const std::vector<StandardTube> tubes = {{6, 1}, {8, 1}, {10, 1}, {12, 1}, {15, 1}};
   return tubes;
 }
 

@@ -43,7 +43,7 @@ struct TubeSuggestionOptions {
 };
 
 struct TubeSuggestion {
-  double asked_coverage = 0;           ///< what the asked tube covers (set by the caller)
+  double asked_coverage = 0;  ///< what the asked tube covers (set by the caller)
   double target = 0;
   std::vector<TubeTrial> tried;        ///< largest first, up to the first that reaches
   std::optional<TubeTrial> suggested;  ///< the largest that reaches, if any
