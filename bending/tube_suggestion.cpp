@@ -30,6 +30,8 @@ double area_weighted_coverage(const PartDesign& d) {
 TubeSuggestion suggest_tube(const Mesh& part, const PartPipelineOptions& asked,
                             const TubeSuggestionOptions& o) {
   TubeSuggestion out;
+  out.asked_coverage = o.asked_coverage;
+  out.target = o.target;
   const auto& sizes = standard_copper_tubes();
   for (auto it = sizes.rbegin(); it != sizes.rend(); ++it) {
     if (!(it->od_mm < o.asked_od_mm)) continue;

@@ -36,6 +36,7 @@ struct TubeTrial {
 
 struct TubeSuggestionOptions {
   double target = 0.9;         ///< the coverage to reach (the surfaces' coverage check)
+  double asked_coverage = 0;   ///< what the asked tube covers, for the report
   double asked_od_mm = 12;     ///< sizes below this are tried
   double min_tube_gap_mm = 0;  ///< between neighbouring tubes, as the job has it
   /// The bend radius is at least this (a job's [channel] min_radius), else 3 × OD.
@@ -43,7 +44,7 @@ struct TubeSuggestionOptions {
 };
 
 struct TubeSuggestion {
-  double asked_coverage = 0;  ///< what the asked tube covers (set by the caller)
+  double asked_coverage = 0;  ///< what the asked tube covers (TubeSuggestionOptions)
   double target = 0;
   std::vector<TubeTrial> tried;        ///< largest first, up to the first that reaches
   std::optional<TubeTrial> suggested;  ///< the largest that reaches, if any

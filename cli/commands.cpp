@@ -475,9 +475,8 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   so.asked_od_mm = job.tube_od_mm;
   so.min_tube_gap_mm = job.min_tube_gap_mm;
   so.min_radius_mm = job.min_radius_mm;
-  TubeSuggestion s = suggest_tube(part.mesh, o, so);
-  s.asked_coverage = coverage;
-  s.target = so.target;
+  so.asked_coverage = coverage;
+  const TubeSuggestion s = suggest_tube(part.mesh, o, so);
   auto size = [](const StandardTube& t) {
     return short_number(t.od_mm) + " × " + short_number(t.wall_mm) + " mm";
   };
