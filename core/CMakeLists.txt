@@ -19,6 +19,8 @@ add_library(spiralcool_core STATIC
   mesh/mesh_io.cpp
   mesh/submesh.h
   mesh/submesh.cpp
+  mesh/face_front.h
+  mesh/face_front.cpp
   # mold/: materials, design rules, offset, mold halves, keep-outs, the part pipeline
   mold/materials.h
   mold/materials.cpp

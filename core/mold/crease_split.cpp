@@ -2,66 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <limits>
 #include <map>
-#include <queue>
 
+#include "core/mesh/face_front.h"
 #include "core/mesh/submesh.h"
 #include "core/union_find.h"
 
 namespace spiralcool {
-
-namespace {
-
-/// Distance from every face to the nearest face in `sources`, along the face-adjacency graph
-/// (centroid to centroid).
-std::vector<double> face_distance(const Mesh& mesh, const std::vector<Vec3>& centroid,
-                                  const std::vector<char>& sources) {
-  const size_t n = mesh.n_faces();
-  std::vector<double> d(n, std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  for (size_t f = 0; f < n; ++f)
-    if (sources[f]) d[f] = 0, heap.emplace(0.0, static_cast<int>(f));
-  while (!heap.empty()) {
-    const auto [df, f] = heap.top();
-    heap.pop();
-    if (df > d[f]) continue;
-    for (auto g : mesh.ff_range(mesh.face_handle(f))) {
-      const double dg = df + (centroid[g.idx()] - centroid[f]).norm();
-      if (dg < d[g.idx()]) {
-        d[g.idx()] = dg;
-        heap.emplace(dg, g.idx());
-      }
-    }
-  }
-  return d;
-}
-
-}  // namespace
 
 CreaseSplit split_at_creases(const Mesh& mesh, const CreaseSplitOptions& o) {
   CreaseSplit out;
   const size_t nf = mesh.n_faces();
   const Vec3 draw = o.draw.normalized();
   const double deg = M_PI / 180.0;
-  std::vector<Vec3> centroid(nf);
   std::vector<double> facing(nf);  // |n · draw|: 1 on a top, 0 on a wall
-  std::vector<char> top(nf), wall(nf), flat_top(nf), flat_wall(nf);
+  std::vector<char> top(nf);
+  std::vector<int> flat_top(nf, -1), flat_wall(nf, -1);  // seeds of the fronts below
   for (auto f : mesh.faces()) {
-    const auto c = face_points(mesh, f);
-    centroid[f.idx()] = (c[0] + c[1] + c[2]) / 3.0;
     facing[f.idx()] = std::abs(face_normal(mesh, f).dot(draw));
     top[f.idx()] = facing[f.idx()] >= std::cos(o.angle_deg * deg);
-    wall[f.idx()] = !top[f.idx()];
-    flat_top[f.idx()] = facing[f.idx()] >= std::cos(o.flat_deg * deg);
-    flat_wall[f.idx()] = facing[f.idx()] <= std::sin(o.flat_deg * deg);
+    if (facing[f.idx()] >= std::cos(o.flat_deg * deg)) flat_top[f.idx()] = 0;
+    if (facing[f.idx()] <= std::sin(o.flat_deg * deg)) flat_wall[f.idx()] = 0;
   }
   // The turn's radius at the line: the band between clearly top and clearly wall is this wide,
   // and the normal turns (90° − 2 · flat) across it.
-  const std::vector<double> to_top = face_distance(mesh, centroid, flat_top);
-  const std::vector<double> to_wall = face_distance(mesh, centroid, flat_wall);
+  const std::vector<double> to_top = face_front(mesh, flat_top).distance;
+  const std::vector<double> to_wall = face_front(mesh, flat_wall).distance;
   const double turned = (90.0 - 2.0 * o.flat_deg) * deg;
   // The line: edges between a top face and a wall face, grouped into connected stretches.
   std::vector<int> line;

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/mesh/face_front.h"
 #include "core/surface/boundary_distance.h"
 #include "core/surface/contours.h"
 #include "core/surface/ring_path.h"
@@ -185,38 +186,15 @@ std::vector<int> faces_to_clusters(const Mesh& m, const std::vector<int>& cluste
                                    int smoothing_passes, int& clusters) {
   const int nf = static_cast<int>(m.n_faces());
   // Multi-source Dijkstra on the dual graph from the faces around each cluster.
-  std::vector<Vec3> centre(nf);
-  for (auto f : m.faces()) {
-    const auto p = face_points(m, f);
-    centre[f.idx()] = (p[0] + p[1] + p[2]) / 3.0;
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dist(nf, inf);
-  std::vector<int> label(nf, -1);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::vector<int> seed(nf, -1);
   for (auto f : m.faces())
     for (auto v : m.fv_range(f))
       if (cluster[v.idx()] >= 0) {
         // A face cannot touch two clusters: its corners are pairwise joined by edges.
-        dist[f.idx()] = 0;
-        label[f.idx()] = cluster[v.idx()];
-        heap.push({0.0, f.idx()});
+        seed[f.idx()] = cluster[v.idx()];
         break;
       }
-  while (!heap.empty()) {
-    auto [d, f] = heap.top();
-    heap.pop();
-    if (d > dist[f]) continue;
-    for (auto g : m.ff_range(m.face_handle(f))) {
-      const double nd = d + (centre[g.idx()] - centre[f]).norm();
-      if (nd < dist[g.idx()]) {
-        dist[g.idx()] = nd;
-        label[g.idx()] = label[f];
-        heap.push({nd, g.idx()});
-      }
-    }
-  }
+  std::vector<int> label = face_front(m, seed).label;
   // Faces in pieces that no seed reaches (possible only on a disconnected region) join cluster 0.
   for (int& l : label)
     if (l < 0) l = 0;
