@@ -104,7 +104,6 @@ RoundedLevels rounded_levels(const Mesh& mesh, const std::vector<double>& bdm,
   for (size_t v = 0; v < bdm.size(); ++v) {
     if (!std::isfinite(out.field[v])) continue;
     out.max_mm = std::max(out.max_mm, out.field[v]);
-    out.max_lowered_mm = std::max(out.max_lowered_mm, bdm[v] - out.field[v]);
   }
   return out;
 }

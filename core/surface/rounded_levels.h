@@ -30,7 +30,6 @@ struct RoundedLevelsOptions {
 struct RoundedLevels {
   std::vector<double> field;  ///< per vertex: the rounded map (≤ the BDM where it was cut)
   double max_mm = 0;          ///< its largest value: the BDM's peak less about R
-  double max_lowered_mm = 0;  ///< largest change from the BDM at any vertex
 };
 
 /// Largest value of `field` over the vertices within geodesic distance radius_mm of each vertex
