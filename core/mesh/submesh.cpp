@@ -1,6 +1,7 @@
 #include "core/mesh/submesh.h"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include "core/union_find.h"
@@ -61,6 +62,22 @@ Submesh extract_submesh(const Mesh& mesh, const std::vector<int>& faces,
 int euler_characteristic(const Mesh& mesh) {
   return static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) +
          static_cast<int>(mesh.n_faces());
+}
+
+std::vector<Mesh> connected_pieces(const Mesh& m, const std::vector<char>* cut_edge) {
+  UnionFind uf(m.n_faces());
+  for (auto e : m.edges()) {
+    if (m.is_boundary(e) || (cut_edge && (*cut_edge)[e.idx()])) continue;
+    uf.unite(m.face_handle(m.halfedge_handle(e, 0)).idx(),
+             m.face_handle(m.halfedge_handle(e, 1)).idx());
+  }
+  std::map<int, std::vector<int>> by_root;
+  for (auto f : m.faces()) by_root[uf.find(f.idx())].push_back(f.idx());
+  std::vector<Mesh> out;
+  for (auto& [root, faces] : by_root) out.push_back(extract_submesh(m, faces).mesh);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Mesh& a, const Mesh& b) { return surface_area(a) > surface_area(b); });
+  return out;
 }
 
 }  // namespace spiralcool

@@ -26,6 +26,10 @@ struct Submesh {
 Submesh extract_submesh(const Mesh& mesh, const std::vector<int>& faces,
                         const std::vector<int>& cut_edges = {});
 
+/// The connected pieces of a mesh (faces joined across edges, but not across the edges flagged in
+/// `cut_edge`, one flag per edge), largest area first, each as a mesh of its own.
+std::vector<Mesh> connected_pieces(const Mesh& mesh, const std::vector<char>* cut_edge = nullptr);
+
 /// Euler characteristic V − E + F (1 for a topological disk, 0 for an annulus).
 int euler_characteristic(const Mesh& mesh);
 

@@ -69,17 +69,7 @@ CreaseSplit split_at_creases(const Mesh& mesh, const CreaseSplitOptions& o) {
   // The pieces: faces joined across every edge that is not cut.
   std::vector<char> is_cut(mesh.n_edges(), 0);
   for (int e : cut) is_cut[e] = 1;
-  UnionFind piece(nf);
-  for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e) || is_cut[e.idx()]) continue;
-    piece.unite(mesh.face_handle(mesh.halfedge_handle(e, 0)).idx(),
-                mesh.face_handle(mesh.halfedge_handle(e, 1)).idx());
-  }
-  std::map<int, std::vector<int>> by_root;
-  for (auto f : mesh.faces()) by_root[piece.find(f.idx())].push_back(f.idx());
-  for (auto& [root, faces] : by_root) out.pieces.push_back(extract_submesh(mesh, faces).mesh);
-  std::stable_sort(out.pieces.begin(), out.pieces.end(),
-                   [](const Mesh& a, const Mesh& b) { return surface_area(a) > surface_area(b); });
+  out.pieces = connected_pieces(mesh, &is_cut);
   return out;
 }
 

@@ -11,7 +11,6 @@
 #include "core/mold/crease_split.h"
 #include "core/stage_timer.h"
 #include "core/surface/axis_fairing.h"
-#include "core/union_find.h"
 
 namespace spiralcool {
 
@@ -20,23 +19,6 @@ namespace {
 /// Default room to stand off, in bend radii: a 90° corner, the sharpest a part usually has, needs
 /// (√2 − 1) R ≈ 0.41 R across a crease and less over a convex edge (docs/standoff.md).
 constexpr double kStandoffRadii = 0.5;
-
-/// The connected pieces of a mesh (across edges), largest first, each as a mesh of its own.
-std::vector<Mesh> pieces_of(const Mesh& m) {
-  UnionFind uf(m.n_faces());
-  for (auto e : m.edges()) {
-    if (m.is_boundary(e)) continue;
-    uf.unite(m.face_handle(m.halfedge_handle(e, 0)).idx(),
-             m.face_handle(m.halfedge_handle(e, 1)).idx());
-  }
-  std::map<int, std::vector<int>> by_root;
-  for (auto f : m.faces()) by_root[uf.find(f.idx())].push_back(f.idx());
-  std::vector<Mesh> out;
-  for (auto& [root, faces] : by_root) out.push_back(extract_submesh(m, faces).mesh);
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Mesh& a, const Mesh& b) { return surface_area(a) > surface_area(b); });
-  return out;
-}
 
 }  // namespace
 
@@ -123,7 +105,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       d.keep_out_area_mm2 += cut.removed_area_mm2;
       half->mesh = std::move(cut.mesh);
     }
-    for (Mesh& piece : pieces_of(half->mesh)) {
+    for (Mesh& piece : connected_pieces(half->mesh)) {
       // Cut along its tight creases, the piece is a second variant; the one that covers more
       // of the part is kept below.
       if (o.split_creases && so.spiral.bend_radius_mm > 0) {
