@@ -194,6 +194,62 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr)
   return fillet_lengths(v, std::move(t), min_straight, min_clr);
 }
 
+/// A path with its bend `bend` made bendable at min_clr where arcs crowd each other: the arc is
+/// widened to min_clr, and where two neighbours then leave no room between them (less than
+/// min_straight), the two become one vertex where their outer tangent lines cross — one wider arc
+/// turning through both angles instead of two arcs cut below the radius. Pairs that turn opposite
+/// ways (an S-bend, whose outer lines cross behind) and the path's ends stay; a bend crowding an
+/// end is dropped.
+TubePath widened_to_min_clr(const TubePath& path, size_t bend, double min_straight,
+                            double min_clr) {
+  std::vector<Vec3> v = path.points;
+  auto half_tan = [&](size_t i) {
+    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
+    return std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+  };
+  // Each vertex's radius (the ends have none); its tangent length follows from its angle, which
+  // changes when a neighbour moves.
+  std::vector<double> radius(v.size(), 0.0);
+  for (size_t i = 1; i + 1 < v.size(); ++i) radius[i] = path.clr[i];
+  radius[bend] = std::max(radius[bend], min_clr);
+  auto tangent = [&](size_t i) { return radius[i] > 0 ? radius[i] * half_tan(i) : 0.0; };
+  // A bend crowding an end of the path (whose place the legs start from) cannot move it: it goes,
+  // and the straight before it runs on to the end.
+  const size_t last = v.size() - 1;
+  if (last >= 2 && (bend == 1 || bend + 1 == last)) {
+    const size_t end = bend == 1 ? 0 : last;
+    const double room = (v[bend] - v[end]).norm() - min_straight + 1e-9;
+    if (tangent(bend) > room) {
+      v.erase(v.begin() + static_cast<long>(bend));
+      radius.erase(radius.begin() + static_cast<long>(bend));
+    }
+  }
+  for (size_t k = 1; k + 2 < v.size();) {
+    // A pair cut to fit exactly by fillet_lengths() still fits, rounding aside.
+    const double room = (v[k + 1] - v[k]).norm() - min_straight + 1e-9;
+    Vec3 x;
+    if (tangent(k) + tangent(k + 1) <= room ||
+        !crossing_ahead(v[k], (v[k] - v[k - 1]).normalized(), v[k + 1],
+                        (v[k + 2] - v[k + 1]).normalized(), x)) {
+      ++k;
+      continue;
+    }
+    v[k] = x;
+    v.erase(v.begin() + static_cast<long>(k) + 1);
+    radius.erase(radius.begin() + static_cast<long>(k) + 1);
+    radius[k] = min_clr;
+    // The merged vertex may now crowd the one before it.
+    if (k > 1) --k;
+  }
+  std::vector<double> t(v.size(), 0.0);
+  for (size_t i = 1; i + 1 < v.size(); ++i) t[i] = tangent(i);
+  TubePath out = fillet_lengths(v, t, min_straight, min_clr);
+  for (double& r :
+       out.clr)  // a radius set to min_clr comes back from its tangent length a hair off
+    if (r < min_clr && r > min_clr * (1 - 1e-9)) r = min_clr;
+  return out;
+}
+
 /// A polyline by arc length, for points and tangents anywhere along it.
 class ArcLength {
  public:
@@ -465,6 +521,28 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
     if (!have || better(fit, best)) best = std::move(fit);
     have = true;
   };
+  // Bends still below the smallest radius where arcs crowd: each widened to it, merged with its
+  // neighbour where the two then overlap, and kept where the whole stays within the tolerance.
+  auto widened = [&](TubeFit fit) {
+    for (size_t bend = 1, attempts = 0;
+         bend <= fit.path.bends() && attempts < 4 * fit.path.bends() &&
+         fit.max_deviation_mm <= o.tolerance_mm;
+         ++attempts) {
+      if (fit.path.clr[bend] >= o.min_clr_mm) {
+        ++bend;
+        continue;
+      }
+      TubeFit w = measure_path(widened_to_min_clr(fit.path, bend, o.min_straight_mm, o.min_clr_mm),
+                               fit.chord_tolerance_mm);
+      if (w.max_deviation_mm <= o.tolerance_mm && tight(w) < tight(fit)) {
+        fit = std::move(w);
+        bend = std::max<size_t>(1, bend - 1);  // a merge shifts the bends after it
+      } else {
+        ++bend;
+      }
+    }
+    return fit;
+  };
   // Tangent points: up to the spacing whose sagitta on the smallest allowed radius is twice the
   // tolerance, each interval's arc within a share of the tolerance, tightened if the whole is not.
   const double max_spacing = 2.0 * std::sqrt(8.0 * o.min_clr_mm * o.tolerance_mm);
@@ -490,6 +568,7 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
     consider(std::move(fit));
     if (within) break;
   }
+  if (tight(best) > 0) best = widened(std::move(best));
   return best;
 }
 

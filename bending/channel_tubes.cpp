@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -38,6 +39,16 @@ RouteInput route_input(const ChannelTubeInput& c, const std::vector<Vec3>& axis,
   return in;
 }
 
+/// Ends shortened for a hooked last bend at most this many times.
+constexpr int kMaxHookTrims = 3;
+
+/// Bends of the path tighter than min_clr.
+int tight_bends(const TubePath& p, double min_clr) {
+  int n = 0;
+  for (size_t i = 1; i <= p.bends(); ++i) n += p.clr[i] < min_clr;
+  return n;
+}
+
 TubeDesign fitted(const ChannelTubeInput& c, const std::vector<Vec3>& axis, const TubeOptions& o) {
   try {
     return design_tube(axis, o);
@@ -63,6 +74,7 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
     ob.names.push_back(c.id);
   }
   const double spacing = o.clearance.tube_od_mm + o.clearance.min_tube_gap_mm;
+  const double min_clr = bend_radius_mm(o.tube);
   // Each channel is fitted and routed against the others' axes alone, so all side by side, each
   // into its own slot.
   std::vector<ChannelTube> out(channels.size());
@@ -101,21 +113,46 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
     };
     std::array<bool, 2> clash;
     ChannelTube t = *attempt(0.0, 0.0, false, clash);
+    // An end whose axis hooks tighter than the bender within its first bend (the place a fairing's
+    // cut leaves it) cannot be bent there, nor moved, since the leg starts from it: the stretch
+    // up to that bend's far tangent point is dropped, and the legs start behind it.
+    for (int k = 0; k < kMaxHookTrims; ++k) {
+      const TubePath& p = t.tube.fit.path;
+      const size_t bends = p.bends();
+      if (bends < 2) break;
+      auto hook = [&](size_t b, size_t end) {
+        const Vec3 u0 = (p.points[b] - p.points[b - 1]).normalized();
+        const Vec3 u1 = (p.points[b + 1] - p.points[b]).normalized();
+        const double half = 0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0));
+        return (p.points[b] - p.points[end]).norm() + p.clr[b] * std::tan(half);
+      };
+      const bool at_inlet = p.clr[1] < min_clr, at_outlet = p.clr[bends] < min_clr;
+      if (!at_inlet && !at_outlet) break;
+      std::array<bool, 2> now;
+      const double in_mm = t.trimmed_inlet_mm + (at_inlet ? hook(1, 0) : 0.0);
+      const double out_mm = t.trimmed_outlet_mm + (at_outlet ? hook(bends, bends + 1) : 0.0);
+      std::optional<ChannelTube> shorter = attempt(in_mm, out_mm, false, now);
+      if (!shorter || tight_bends(shorter->tube.fit.path, min_clr) >= tight_bends(p, min_clr))
+        break;
+      t = std::move(*shorter);
+      clash = now;
+    }
+    const double hook_in = t.trimmed_inlet_mm, hook_out = t.trimmed_outlet_mm;
     for (int k = 1; k <= o.max_trims && (clash[0] || clash[1]); ++k) {
       std::array<bool, 2> now;
       // Shortening must not cost the tube its own checks (a rotary-draw spiral that fails them
       // anyway may still be shortened for its legs).
       std::optional<ChannelTube> shorter =
-          attempt(clash[0] ? k * spacing : t.trimmed_inlet_mm,
-                  clash[1] ? k * spacing : t.trimmed_outlet_mm, t.tube.pass(), now);
+          attempt(clash[0] ? hook_in + k * spacing : t.trimmed_inlet_mm,
+                  clash[1] ? hook_out + k * spacing : t.trimmed_outlet_mm, t.tube.pass(), now);
       if (!shorter) continue;
       t = std::move(*shorter);
       clash = now;
     }
     // An end still not clear kept its shortening for nothing: give it its length back.
-    if ((clash[0] && t.trimmed_inlet_mm > 0) || (clash[1] && t.trimmed_outlet_mm > 0))
-      t = *attempt(clash[0] ? 0.0 : t.trimmed_inlet_mm, clash[1] ? 0.0 : t.trimmed_outlet_mm, false,
-                   clash);
+    if ((clash[0] && t.trimmed_inlet_mm > hook_in) || (clash[1] && t.trimmed_outlet_mm > hook_out))
+      t = *attempt(clash[0] ? hook_in : t.trimmed_inlet_mm,
+                   clash[1] ? hook_out : t.trimmed_outlet_mm, false, clash);
     out[i] = std::move(t);
   });
   // The final legs against each other too, and the checks.

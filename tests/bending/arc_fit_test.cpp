@@ -76,3 +76,55 @@ TEST(ArcFit, BadAxesAreRefused) {
   EXPECT_THROW(fit_freeform({{0, 0, 0}, {10, 0, 0}, {0, 0, 0}}, o), InputError);
   EXPECT_THROW(fit_freeform({{0, 0, 0}, {std::nan(""), 0, 0}}, o), InputError);
 }
+
+namespace {
+
+/// A straight of `lead` mm along +x, an arc of radius r turning `angle` in the xy plane, and a
+/// straight of `lead` mm on; a sine ripple of `ripple` mm across the path, `wavelength` long (the
+/// kinks a faceted surface leaves), when given. Sampled every `step` mm.
+std::vector<Vec3> straight_arc_straight(double lead, double r, double angle, double step,
+                                        double ripple = 0, double wavelength = 10) {
+  std::vector<Vec3> p;
+  const double total = 2 * lead + r * angle;
+  for (double s = 0; s <= total + 1e-9; s += step) {
+    Vec3 q, n;
+    if (s < lead) {
+      q = {s, 0, 0}, n = {0, 1, 0};
+    } else if (s < lead + r * angle) {
+      const double t = (s - lead) / r;
+      q = {lead + r * std::sin(t), r * (1 - std::cos(t)), 0}, n = {-std::sin(t), std::cos(t), 0};
+    } else {
+      const double u = s - lead - r * angle;
+      const Vec3 end(lead + r * std::sin(angle), r * (1 - std::cos(angle)), 0);
+      q = end + u * Vec3(std::cos(angle), std::sin(angle), 0);
+      n = {-std::sin(angle), std::cos(angle), 0};
+    }
+    p.push_back(q + ripple * std::sin(2 * M_PI * s / wavelength) * n);
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(ArcFit, AnArcAHairTighterThanTheBenderIsBentAtItsRadiusWithinTolerance) {
+  // 4 % tighter than min_clr over 60°: an arc of min_clr lies within 0.1 mm of it, so no bend of
+  // the tube needs to be tighter than the bender can make.
+  FreeformOptions o;
+  o.min_clr_mm = 30;
+  const TubeFit f = fit_freeform(straight_arc_straight(60, 0.96 * o.min_clr_mm, M_PI / 3, 0.5), o);
+  EXPECT_EQ(broken_limits(f, o), 0);
+  EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
+  ASSERT_GT(f.path.bends(), 0u);
+  EXPECT_GE(f.lra.min_clr_mm, o.min_clr_mm - 1e-9);
+}
+
+TEST(ArcFit, AMeshRippleOnABendableArcMakesNoTightBends) {
+  // A 36 mm arc with a ±0.3 mm ripple 16 mm long — locally tighter than 22 mm, as an axis laid on
+  // a faceted offset surface is — fits within 0.5 mm at the bender's 30 mm. (Fitted closely, its
+  // arcs crowd each other down to 20 mm.)
+  FreeformOptions o;
+  o.min_clr_mm = 30;
+  const TubeFit f = fit_freeform(straight_arc_straight(60, 36, M_PI / 2, 0.5, 0.3, 16), o);
+  EXPECT_EQ(broken_limits(f, o), 0);
+  EXPECT_LE(f.max_deviation_mm, o.tolerance_mm);
+}

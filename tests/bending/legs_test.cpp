@@ -189,3 +189,30 @@ TEST(Legs, AnEndNoShorteningClearsKeepsItsLengthAndIsReported) {
   EXPECT_TRUE(reported);
   EXPECT_FALSE(tubes[0].tube.pass());
 }
+
+// An axis whose last few millimetres hook round far tighter than the bender (where a fairing's cut
+// can leave one) is not bent there: that stretch is dropped, the leg starts behind it, and no bend
+// of the tube is tighter than min_clr.
+TEST(Legs, AHookedEndIsDroppedRatherThanBentTighterThanTheBender) {
+  std::vector<Vec3> axis;
+  for (int i = 0; i <= 200; ++i) axis.emplace_back(i, 0, 0);
+  const double r = 4;  // the hook: 60° on a 4 mm radius
+  for (int j = 1; j <= 8; ++j) {
+    const double a = (M_PI / 3) * j / 8;
+    axis.emplace_back(200 + r * std::sin(a), r * (1 - std::cos(a)), 0);
+  }
+  ChannelTubesOptions o;
+  o.legs = block_options();
+  o.legs.bend_radius_mm = 36;
+  o.legs.block = {-100, -100, -50, 300, 100, 100};
+  o.tube.fit.min_clr_mm = 36;
+  const auto tubes = design_channel_tubes({{"1", axis, Vec3::UnitZ(), false}}, o);
+  ASSERT_EQ(tubes.size(), 1u);
+  const TubePath& p = tubes[0].tube.fit.path;
+  for (size_t i = 1; i <= p.bends(); ++i) EXPECT_GE(p.clr[i], 36.0 - 1e-9) << "bend " << i;
+  EXPECT_GT(tubes[0].trimmed_outlet_mm, 0.0);
+  EXPECT_LT(tubes[0].trimmed_outlet_mm, 20.0);  // the hook and its bend, not the channel
+  EXPECT_DOUBLE_EQ(tubes[0].trimmed_inlet_mm, 0.0);
+  for (const auto& c : tubes[0].tube.checks)
+    if (c.name == "tube_min_clr") EXPECT_TRUE(c.pass) << c.value;
+}
