@@ -228,7 +228,9 @@ TubePath widened_to_min_clr(const TubePath& path, size_t bend, double min_straig
     // A pair cut to fit exactly by fillet_lengths() still fits, rounding aside.
     const double room = (v[k + 1] - v[k]).norm() - min_straight + 1e-9;
     Vec3 x;
-    if (tangent(k) + tangent(k + 1) <= room ||
+    // Only a pair with no room even at min_clr each is merged: otherwise fillet_lengths() takes
+    // what the wider of the two has above min_clr.
+    if (min_clr * (half_tan(k) + half_tan(k + 1)) <= room ||
         !crossing_ahead(v[k], (v[k] - v[k - 1]).normalized(), v[k + 1],
                         (v[k + 2] - v[k + 1]).normalized(), x)) {
       ++k;

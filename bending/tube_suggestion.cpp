@@ -27,6 +27,13 @@ double area_weighted_coverage(const PartDesign& d) {
   return eligible > 0 ? covered / eligible : 1.0;
 }
 
+double worst_surface_coverage(const PartDesign& d) {
+  double worst = 1.0;
+  for (const WorkingSurface& s : d.surfaces)
+    if (s.design.coverage.eligible_area_mm2 > 0) worst = std::min(worst, s.design.coverage.share());
+  return worst;
+}
+
 TubeSuggestion suggest_tube(const Mesh& part, const PartPipelineOptions& asked,
                             const TubeSuggestionOptions& o) {
   TubeSuggestion out;
@@ -47,13 +54,14 @@ TubeSuggestion suggest_tube(const Mesh& part, const PartPipelineOptions& asked,
       const PartDesign d = design_part(part, p);
       t.pitch_mm = d.rules.pitch_mm;
       t.coverage = area_weighted_coverage(d);
+      t.worst_surface = worst_surface_coverage(d);
     } catch (const InputError&) {
       continue;
     } catch (const DesignError&) {
       // The job's own pitch or depth may not hold for a smaller bore: that size is no answer.
       continue;
     }
-    t.reaches = t.coverage >= o.target;
+    t.reaches = t.worst_surface >= o.target;
     out.tried.push_back(t);
     if (t.reaches) {
       out.suggested = t;

@@ -462,13 +462,15 @@ class Stopwatch {
   std::map<std::string, double> ms_;
 };
 
-/// Where the asked tube misses the coverage target (and the job lets it), the largest smaller
-/// standard tube that reaches it, each laid out for real; one line says what it found.
+/// Where the asked tube misses the coverage target on a surface (and the job lets it), the largest
+/// smaller standard tube that reaches it on every one, each laid out for real; one line says what
+/// it found.
 std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& part,
                                               const PartDesign& d, const PartPipelineOptions& o,
                                               const Console& console) {
   const double coverage = area_weighted_coverage(d);
-  if (!job.suggest_tube || !(coverage < o.surface.min_coverage)) return std::nullopt;
+  if (!job.suggest_tube || !(worst_surface_coverage(d) < o.surface.min_coverage))
+    return std::nullopt;
   console.progress("coverage " + short_number(coverage, 3) + ": trying smaller standard tubes");
   TubeSuggestionOptions so;
   so.target = o.surface.min_coverage;
@@ -485,8 +487,9 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   if (s.suggested) {
     console.suggestion("a " + size(s.suggested->tube) + " tube (min_clr " +
                        short_number(s.suggested->bend_radius_mm) + " mm) covers " +
-                       short_number(s.suggested->coverage, 3) + " of the working surfaces, ≥ " +
-                       short_number(so.target, 3) + "; the " + asked);
+                       short_number(s.suggested->coverage, 3) +
+                       " of the working surfaces, each ≥ " + short_number(so.target, 3) + "; the " +
+                       asked);
   } else if (!s.tried.empty()) {
     const TubeTrial& best = *std::max_element(
         s.tried.begin(), s.tried.end(),

@@ -187,9 +187,13 @@ void append_tube_checks(nlohmann::json& checks, const TubeDesign& t, const std::
 nlohmann::json tube_suggestion_json(const TubeSuggestion& s) {
   using nlohmann::json;
   auto trial = [](const TubeTrial& t) {
-    return json{{"od_mm", num(t.tube.od_mm)},          {"wall_mm", num(t.tube.wall_mm)},
-                {"min_clr_mm", num(t.bend_radius_mm)}, {"pitch_mm", num(t.pitch_mm)},
-                {"coverage", num(t.coverage)},         {"reaches", t.reaches}};
+    return json{{"od_mm", num(t.tube.od_mm)},
+                {"wall_mm", num(t.tube.wall_mm)},
+                {"min_clr_mm", num(t.bend_radius_mm)},
+                {"pitch_mm", num(t.pitch_mm)},
+                {"coverage", num(t.coverage)},
+                {"worst_surface_coverage", num(t.worst_surface)},
+                {"reaches", t.reaches}};
   };
   json tried = json::array();
   for (const TubeTrial& t : s.tried) tried.push_back(trial(t));

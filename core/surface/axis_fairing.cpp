@@ -259,8 +259,9 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
 
   // Smoothing spline: Σ w_i |p_i − a_i|² + Σ |p_{i−1} − 2 p_i + p_{i+1}|², whose smoothing length
   // is h · w^(−1/4). Each point carries its own length, which grows where the result is still
-  // too tight and nowhere else, so straight stretches stay where they were laid.
-  std::vector<double> length(n, 0.5 * h);
+  // too tight and nowhere else, so straight stretches stay where they were laid — but for the
+  // wiggles shorter than the denoise length, which the first solve takes out everywhere.
+  std::vector<double> length(n, std::max(0.5 * h, o.denoise_mm));
   Eigen::SparseMatrix<double> bend(static_cast<int>(n), static_cast<int>(n));
   {
     std::vector<Eigen::Triplet<double>> t;

@@ -28,10 +28,17 @@ struct StandoffRoom {
 
 struct FairingOptions {
   double bend_radius_mm =
-      0;                    ///< no circle through points scale_mm apart tighter than this (0: off)
-  double margin = 1.08;     ///< aims this much looser, so arcs fitted later keep above min_radius
-  double step_mm = 1.0;     ///< the faired axis is sampled at this spacing
-  double scale_mm = 4.0;    ///< radius measured by the circle through points this far either side
+      0;                 ///< no circle through points scale_mm apart tighter than this (0: off)
+  double margin = 1.08;  ///< aims this much looser, so arcs fitted later keep above min_radius
+  double step_mm = 1.0;  ///< the faired axis is sampled at this spacing
+  /// Radius measured by the circle through points this far either side: a bend is a bend over its
+  /// arc, and a tube is fitted to its axis within a tolerance; what turns tightly over less is
+  /// the mesh's, taken out by the denoise.
+  double scale_mm = 8.0;
+  /// Where an axis is faired, every point is smoothed over at least this length: wiggles shorter
+  /// than about 2π × this (the faceted surface's, an edge or two long), which the radius at
+  /// scale_mm cannot see, would make the tube's fit follow them in bends tighter than the bender.
+  double denoise_mm = 3.0;
   int max_iterations = 40;  ///< each stiffens the tight stretches further (smoothing × 1.5)
   /// Smoothing reaches at most this many min_radius along the axis: enough to round a U-turn,
   /// not so much that a whole spiral turn is pulled straight across its region.

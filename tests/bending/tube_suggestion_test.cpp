@@ -36,24 +36,28 @@ TEST(TubeSuggestion, TheTableIsTheStandardCopperSizesSmallestFirst) {
 }
 
 TEST(TubeSuggestion, TheLargestSmallerTubeThatReachesTheTargetIsNamed) {
-  // A 15 mm tube (R 45) covers the helmet poorly. Laid out again, 12 × 1 (R 36) still misses
-  // 0.9 and 10 × 1 (R 30) reaches it: the suggestion stops there, with each size's figures.
+  // A 15 mm tube (R 45) covers the helmet poorly. Laid out again, 12 × 1 (R 36) still leaves one
+  // surface (the core's crown) below 0.9 and 10 × 1 (R 30) reaches it on both: the suggestion
+  // stops there, with each size's figures.
   const Mesh helmet = make_helmet_part();
   const PartPipelineOptions asked = helmet_options(15);
-  const double asked_coverage = area_weighted_coverage(design_part(helmet, asked));
+  const PartDesign asked_design = design_part(helmet, asked);
   TubeSuggestionOptions o;
   o.asked_od_mm = 15;
   o.min_tube_gap_mm = 2;
   const TubeSuggestion s = suggest_tube(helmet, asked, o);
-  EXPECT_LT(asked_coverage, 0.9);
+  EXPECT_LT(worst_surface_coverage(asked_design), 0.9);
   ASSERT_EQ(s.tried.size(), 2u);
   EXPECT_EQ(s.tried[0].tube.od_mm, 12);
   EXPECT_FALSE(s.tried[0].reaches);
-  EXPECT_LT(s.tried[0].coverage, 0.9);
-  EXPECT_GT(s.tried[0].coverage, asked_coverage);  // the smaller tube does cover more
+  EXPECT_LT(s.tried[0].worst_surface, 0.9);
+  EXPECT_LE(s.tried[0].worst_surface, s.tried[0].coverage);  // the worst is no more than the whole
+  // The smaller tube does cover more.
+  EXPECT_GT(s.tried[0].coverage, area_weighted_coverage(asked_design));
   EXPECT_EQ(s.tried[1].tube.od_mm, 10);
   EXPECT_EQ(s.tried[1].bend_radius_mm, 30);
   ASSERT_TRUE(s.suggested);
   EXPECT_EQ(s.suggested->tube.od_mm, 10);
+  EXPECT_GE(s.suggested->worst_surface, 0.9);
   EXPECT_GE(s.suggested->coverage, 0.9);
 }

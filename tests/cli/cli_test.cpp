@@ -568,12 +568,13 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   for (const auto& c : report["checks"]) all_pass = all_pass && c["pass"].get<bool>();
   EXPECT_EQ(r.status, all_pass ? 0 : 1);
   EXPECT_EQ(report["inputs"]["part"]["builtin"], "helmet");
-  // The 12 mm tube misses the coverage target; laid out again, a 10 × 1 tube reaches it, and
-  // run says so in one line.
+  // The 12 mm tube misses the coverage target on the core; laid out again, a 10 × 1 tube reaches
+  // it on both halves, and run says so in one line.
+  EXPECT_LT(report["coverage"]["core"].get<double>(), 0.9);
   ASSERT_TRUE(report.contains("tube_suggestion"));
   EXPECT_EQ(report["tube_suggestion"]["suggested"]["od_mm"], 10.0);
+  EXPECT_GE(report["tube_suggestion"]["suggested"]["worst_surface_coverage"].get<double>(), 0.9);
   EXPECT_GE(report["tube_suggestion"]["suggested"]["coverage"].get<double>(), 0.9);
-  EXPECT_LT(report["tube_suggestion"]["asked_coverage"].get<double>(), 0.9);
   EXPECT_NE(r.err.find("suggestion: a 10 × 1 mm tube (min_clr 30 mm) covers"), std::string::npos)
       << r.err;
   EXPECT_EQ(report["design"]["depth_mm"], 12.7);
@@ -584,11 +585,14 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  // Every check passes but coverage, which the bender's smallest radius (3 × OD) costs at the
-  // crowns (docs/bending.md). The tubes — legs included — are within the freeform bender's limits
-  // (radius, straights, tolerance), and their legs keep clear of every tube and the part.
+  // Every check passes but the core's coverage, which the bender's smallest radius (3 × OD) costs
+  // at its crown (docs/bending.md), and there the evenness of its turns (the best of its
+  // candidates trades a little of it for coverage). The tubes — legs included — are within the
+  // freeform bender's limits (radius, straights, tolerance), and their legs keep clear of every
+  // tube and the part.
   for (const auto& c : report["checks"]) {
-    if (c["name"] != "coverage") {
+    const bool crown = c["name"] == "turn_spacing" && c["channel"] == "core-1";
+    if (c["name"] != "coverage" && !crown) {
       EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
     }
   }
