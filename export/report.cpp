@@ -262,6 +262,8 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
                       {"block", d.block},
                       {"keep_out_faces", d.keep_out_faces},
                       {"keep_out_area_mm2", num(d.keep_out_area_mm2)},
+                      {"widened_holes", d.widened_holes},
+                      {"widened_hole_area_mm2", num(d.widened_hole_area_mm2)},
                       {"crease_cut_mm", num(d.crease_cut_mm)}};
   json surfaces = json::array(), channels = json::array(), checks = json::array();
   json coverage = json::object();

@@ -74,4 +74,61 @@ KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
   return r;
 }
 
+KeepOutCut widen_small_holes(const Mesh& surface, const KeepOutLayout& layout) {
+  KeepOutCut r;
+  const double reach = layout.bend_radius_mm - layout.margin_mm;
+  // The boundary loops, each as its vertices' positions, from its halfedges.
+  std::vector<std::vector<Vec3>> loops;
+  std::vector<char> seen(surface.n_halfedges(), 0);
+  for (auto h : surface.halfedges()) {
+    if (!surface.is_boundary(h) || seen[h.idx()]) continue;
+    std::vector<Vec3> loop;
+    for (auto g = h; !seen[g.idx()]; g = surface.next_halfedge_handle(g)) {
+      seen[g.idx()] = 1;
+      loop.push_back(surface.point(surface.to_vertex_handle(g)));
+    }
+    loops.push_back(std::move(loop));
+  }
+  std::vector<Vec3> centres;
+  if (reach > 0 && loops.size() > 1) {
+    auto length = [](const std::vector<Vec3>& l) {
+      double s = 0;
+      for (size_t i = 0; i < l.size(); ++i) s += (l[(i + 1) % l.size()] - l[i]).norm();
+      return s;
+    };
+    size_t outside = 0;
+    for (size_t i = 1; i < loops.size(); ++i)
+      if (length(loops[i]) > length(loops[outside])) outside = i;
+    for (size_t i = 0; i < loops.size(); ++i) {
+      if (i == outside) continue;
+      Vec3 c = Vec3::Zero();
+      for (const Vec3& p : loops[i]) c += p / static_cast<double>(loops[i].size());
+      double radius = 0;
+      for (const Vec3& p : loops[i]) radius = std::max(radius, (p - c).norm());
+      if (radius < reach) centres.push_back(c);
+    }
+  }
+  r.faces_per_zone.assign(centres.size(), 0);
+  std::vector<int> keep;
+  for (auto f : surface.faces()) {
+    const auto c = face_points(surface, f);
+    bool removed = false;
+    for (size_t k = 0; k < centres.size(); ++k) {
+      bool hit = false;
+      for (const Vec3& p : c) hit = hit || (p - centres[k]).norm() < reach;
+      if (hit) ++r.faces_per_zone[k], removed = true;
+    }
+    if (removed) {
+      ++r.removed_faces;
+      r.removed_area_mm2 += 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm();
+    } else {
+      keep.push_back(f.idx());
+    }
+  }
+  Submesh sub = extract_submesh(surface, keep);
+  r.mesh = std::move(sub.mesh);
+  r.source_face = std::move(sub.parent_face);
+  return r;
+}
+
 }  // namespace spiralcool

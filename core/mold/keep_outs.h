@@ -57,4 +57,13 @@ struct KeepOutLayout {
 KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
                          double tube_radius_mm, const KeepOutLayout& layout = {});
 
+/// The holes of a surface that a channel could not bend round, widened: a hole the part itself
+/// makes in the working surface (a through hole, a boss's foot) is a keep-out too, and a turn
+/// round it runs margin_mm outside its edge, so a hole whose edge lies everywhere within
+/// bend_radius_mm − margin_mm of its centre loses the faces within that distance of the centre
+/// (straight distance; a face goes with any corner inside). The longest boundary loop is the
+/// surface's outside and stays; so do holes wider than that. Faces and area removed are counted
+/// as a cut's; faces_per_zone holds one count per hole widened.
+KeepOutCut widen_small_holes(const Mesh& surface, const KeepOutLayout& layout);
+
 }  // namespace spiralcool

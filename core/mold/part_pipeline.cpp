@@ -105,6 +105,16 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       d.keep_out_area_mm2 += cut.removed_area_mm2;
       half->mesh = std::move(cut.mesh);
     }
+    // Holes of its own too small to bend round, widened to the bend radius as a pin's cut is.
+    if (o.widen_small_holes && so.spiral.bend_radius_mm > 0) {
+      KeepOutLayout layout;
+      layout.bend_radius_mm = FairingOptions().margin * so.spiral.bend_radius_mm;
+      layout.margin_mm = so.spiral.margin();
+      KeepOutCut cut = widen_small_holes(half->mesh, layout);
+      d.widened_holes += static_cast<int>(cut.faces_per_zone.size());
+      d.widened_hole_area_mm2 += cut.removed_area_mm2;
+      half->mesh = std::move(cut.mesh);
+    }
     for (Mesh& piece : connected_pieces(half->mesh)) {
       // Cut along its tight creases, the piece is a second variant; the one that covers more
       // of the part is kept below.

@@ -43,6 +43,9 @@ struct PartPipelineOptions {
   /// (crease_split.h): a channel on the top and one round the walls instead of a spiral climbing
   /// the edge.
   bool split_creases = true;
+  /// Holes of a working surface that a turn could not bend round are widened to the bend radius
+  /// (widen_small_holes(), core/mold/keep_outs.h).
+  bool widen_small_holes = true;
 };
 
 /// One connected working surface: a piece of a mould half, with its design.
@@ -67,6 +70,8 @@ struct PartDesign {
   std::array<double, 6> block{};  ///< the mould block used (given, or the part's box + margin)
   int keep_out_faces = 0;         ///< faces cut out by keep-out zones, over both halves
   double keep_out_area_mm2 = 0;
+  int widened_holes = 0;  ///< holes of the working surfaces too small to bend round, widened
+  double widened_hole_area_mm2 = 0;
   double crease_cut_mm = 0;  ///< length of the working surfaces' tight creases cut (both halves)
   int narrow_pieces = 0;     ///< pieces of a half nowhere wider than the margin: no surface
   double narrow_piece_area_mm2 = 0;

@@ -116,3 +116,30 @@ TEST(KeepOuts, APinIsCutWideEnoughForATurnRoundItToBend) {
   EXPECT_GE(nearest(wide.mesh), 29.0);
   EXPECT_LT(nearest(wide.mesh), 29.0 + 6.0);
 }
+
+TEST(KeepOuts, AHoleTooSmallToBendRoundIsWidenedAndAWideOneIsNot) {
+  // A plate 200 mm square with a Ø 20 hole at (50, 50) and a Ø 100 hole at (130, 130). A turn
+  // round a hole runs the margin (10) outside its edge and bends at 39: the small hole is widened
+  // to 29 from its centre, the wide one (radius 50) and the plate's outside stay.
+  const Mesh plate = make_plate_with_holes(200.0, {{50, 50, 10}, {130, 130, 50}}, {2.5, 0.25, 3});
+  KeepOutLayout layout;
+  layout.bend_radius_mm = 39;
+  layout.margin_mm = 10;
+  const KeepOutCut cut = widen_small_holes(plate, layout);
+  ASSERT_EQ(cut.faces_per_zone.size(), 1u);
+  EXPECT_GT(cut.removed_area_mm2, 0.0);
+  auto nearest = [](const Mesh& m, const Vec3& c) {
+    double d = INFINITY;
+    for (auto v : m.vertices()) d = std::min(d, (m.point(v) - c).norm());
+    return d;
+  };
+  const Vec3 small(50, 50, 0), wide(130, 130, 0);
+  EXPECT_GE(nearest(cut.mesh, small), 29.0);
+  EXPECT_LT(nearest(cut.mesh, small), 29.0 + 4.0);  // faces with a corner inside go: an edge more
+  EXPECT_NEAR(nearest(cut.mesh, wide), nearest(plate, wide), 1e-9);
+  EXPECT_EQ(boundary_loop_count(cut.mesh), boundary_loop_count(plate));
+  // Without a bend radius nothing goes.
+  const KeepOutCut none = widen_small_holes(plate, KeepOutLayout());
+  EXPECT_EQ(none.removed_faces, 0);
+  EXPECT_EQ(none.mesh.n_faces(), plate.n_faces());
+}
