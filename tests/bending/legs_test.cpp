@@ -213,6 +213,9 @@ TEST(Legs, AHookedEndIsDroppedRatherThanBentTighterThanTheBender) {
   EXPECT_GT(tubes[0].trimmed_outlet_mm, 0.0);
   EXPECT_LT(tubes[0].trimmed_outlet_mm, 20.0);  // the hook and its bend, not the channel
   EXPECT_DOUBLE_EQ(tubes[0].trimmed_inlet_mm, 0.0);
-  for (const auto& c : tubes[0].tube.checks)
-    if (c.name == "tube_min_clr") EXPECT_TRUE(c.pass) << c.value;
+  for (const auto& c : tubes[0].tube.checks) {
+    if (c.name == "tube_min_clr") {
+      EXPECT_TRUE(c.pass) << c.value;
+    }
+  }
 }
