@@ -214,6 +214,7 @@ class RegionCandidates {
       fo.bend_radius_mm = o_.spiral.bend_radius_mm;
       fo.standoff = o_.standoff;
       FairingResult f = fair_axis(mesh, region_.bdm, *on_region_, a.points, fo);
+      const bool ridge = a.end == SpiralEnd::kRidge;
       if (f.changed) {
         a.standoff_mm = std::move(f.standoff_mm);
         a.faired = true;
@@ -225,6 +226,14 @@ class RegionCandidates {
         a.fairing_cut_inlet_mm = f.cut_from_inlet_mm;
         if (f.cut) a.end = SpiralEnd::kMinRadius;
         a.length_mm = polyline_length(a.points);
+        // Where the fairing dropped the inner end, what lies beyond the level the channel now
+        // ends on is bare too, not only what lay inside the turn it was laid to (a ridge pass has
+        // no inside: its bare ground shows in the coverage).
+        if (f.cut_length_mm > 0 && !ridge && !a.bdm.empty()) {
+          a.end_value_mm = a.bdm.back();
+          a.area_inside_mm2 =
+              std::max(a.area_inside_mm2, area_above(mesh, region_.bdm, a.end_value_mm));
+        }
       }
     }
     measure_standoff(a);

@@ -124,3 +124,27 @@ TEST(PartPipeline, BadPartsAndSettingsAreRefused) {
   o.halves.block = std::array<double, 6>{-10, -10, -10, 10, 10, 10};
   EXPECT_THROW(design_part(helmet(), o), InputError);  // the block does not hold the part
 }
+
+TEST(PartPipeline, AChannelWhoseInnerEndTheFairingDroppedReportsTheAreaBeyondItsNewEnd) {
+  // At the 12 mm tube's bend radius (36 mm) the core's innermost turns on the helmet's crown are
+  // tighter than the bender and the fairing drops them: what lies beyond the level the channel
+  // now ends on is reported without a channel, not only what lay inside the turn it was laid to.
+  PartPipelineOptions o = helmet_options();
+  o.surface.spiral.bend_radius_mm = 36;
+  const PartDesign d = design_part(helmet(), o);
+  int cut = 0;
+  for (const WorkingSurface& s : d.surfaces)
+    for (const ChannelAxis& c : s.design.channels) {
+      if (!(c.fairing_cut_mm > 0) || c.end == SpiralEnd::kRidge) continue;
+      ++cut;
+      EXPECT_DOUBLE_EQ(c.end_value_mm, c.bdm.back()) << c.id;
+      EXPECT_GE(c.area_inside_mm2, area_above(s.mesh, s.design.bdm.distance, c.bdm.back()) - 1e-6)
+          << c.id;
+      for (const RegionOutcome& out : s.design.outcomes) {
+        if (out.channel == c.id) {
+          EXPECT_EQ(out.uncovered_area_mm2, c.area_inside_mm2) << c.id;
+        }
+      }
+    }
+  EXPECT_GE(cut, 1);  // the case exists: some channel had its inner end dropped
+}
