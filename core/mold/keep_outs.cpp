@@ -1,7 +1,9 @@
 #include "core/mold/keep_outs.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 
 #include "core/errors.h"
 #include "core/mesh/submesh.h"
@@ -28,39 +30,20 @@ bool keep_out_in_half(const KeepOut& z, const Vec3& draw, int side) {
   return along == 0.0 || (along > 0) == (side > 0);
 }
 
-KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
-                         double tube_radius_mm, const KeepOutLayout& layout) {
-  for (const KeepOut& z : zones) {
-    if (z.kind == KeepOut::Kind::kCylinder) {
-      if (!(z.direction.norm() > 0)) throw InputError(z.name + ": direction must not be zero");
-      if (!(z.diameter_mm > 0)) throw InputError(z.name + ": diameter must be > 0");
-    } else if (!(z.lo.array() < z.hi.array()).all()) {
-      throw InputError(z.name + ": each box minimum must be below its maximum");
-    }
-    if (!(z.clearance_mm >= 0)) throw InputError(z.name + ": clearance must not be negative");
-  }
+namespace {
+
+/// The surface without the faces `hits` marks: hits(k, corners) says whether zone k takes the face
+/// with these corners; faces and area removed are counted, and each zone's faces.
+KeepOutCut cut_faces(const Mesh& surface, size_t zones,
+                     const std::function<bool(size_t, const std::array<Vec3, 3>&)>& hits) {
   KeepOutCut r;
-  r.faces_per_zone.assign(zones.size(), 0);
+  r.faces_per_zone.assign(zones, 0);
   std::vector<int> keep;
   for (auto f : surface.faces()) {
     const auto c = face_points(surface, f);
-    // Distance is 1-Lipschitz: a point of the face lies within its longest edge of a corner.
-    const double size =
-        std::max({(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()});
     bool removed = false;
-    for (size_t k = 0; k < zones.size(); ++k) {
-      double reach = zones[k].clearance_mm + tube_radius_mm;
-      if (zones[k].kind == KeepOut::Kind::kCylinder)
-        reach =
-            std::max(reach, layout.bend_radius_mm - layout.margin_mm - 0.5 * zones[k].diameter_mm);
-      reach += size;
-      bool hit = false;
-      for (const Vec3& p : c) hit = hit || distance_to_keep_out(zones[k], p) < reach;
-      if (hit) {
-        ++r.faces_per_zone[k];
-        removed = true;
-      }
-    }
+    for (size_t k = 0; k < zones; ++k)
+      if (hits(k, c)) ++r.faces_per_zone[k], removed = true;
     if (removed) {
       ++r.removed_faces;
       r.removed_area_mm2 += 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm();
@@ -74,8 +57,35 @@ KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
   return r;
 }
 
+}  // namespace
+
+KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
+                         double tube_radius_mm, const KeepOutLayout& layout) {
+  for (const KeepOut& z : zones) {
+    if (z.kind == KeepOut::Kind::kCylinder) {
+      if (!(z.direction.norm() > 0)) throw InputError(z.name + ": direction must not be zero");
+      if (!(z.diameter_mm > 0)) throw InputError(z.name + ": diameter must be > 0");
+    } else if (!(z.lo.array() < z.hi.array()).all()) {
+      throw InputError(z.name + ": each box minimum must be below its maximum");
+    }
+    if (!(z.clearance_mm >= 0)) throw InputError(z.name + ": clearance must not be negative");
+  }
+  return cut_faces(surface, zones.size(), [&](size_t k, const std::array<Vec3, 3>& c) {
+    // Distance is 1-Lipschitz: a point of the face lies within its longest edge of a corner.
+    const double size =
+        std::max({(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()});
+    double reach = zones[k].clearance_mm + tube_radius_mm;
+    if (zones[k].kind == KeepOut::Kind::kCylinder)
+      reach =
+          std::max(reach, layout.bend_radius_mm - layout.margin_mm - 0.5 * zones[k].diameter_mm);
+    reach += size;
+    bool hit = false;
+    for (const Vec3& p : c) hit = hit || distance_to_keep_out(zones[k], p) < reach;
+    return hit;
+  });
+}
+
 KeepOutCut widen_small_holes(const Mesh& surface, const KeepOutLayout& layout) {
-  KeepOutCut r;
   const double reach = layout.bend_radius_mm - layout.margin_mm;
   // The boundary loops, each as its vertices' positions, from its halfedges.
   std::vector<std::vector<Vec3>> loops;
@@ -108,27 +118,11 @@ KeepOutCut widen_small_holes(const Mesh& surface, const KeepOutLayout& layout) {
       if (radius < reach) centres.push_back(c);
     }
   }
-  r.faces_per_zone.assign(centres.size(), 0);
-  std::vector<int> keep;
-  for (auto f : surface.faces()) {
-    const auto c = face_points(surface, f);
-    bool removed = false;
-    for (size_t k = 0; k < centres.size(); ++k) {
-      bool hit = false;
-      for (const Vec3& p : c) hit = hit || (p - centres[k]).norm() < reach;
-      if (hit) ++r.faces_per_zone[k], removed = true;
-    }
-    if (removed) {
-      ++r.removed_faces;
-      r.removed_area_mm2 += 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm();
-    } else {
-      keep.push_back(f.idx());
-    }
-  }
-  Submesh sub = extract_submesh(surface, keep);
-  r.mesh = std::move(sub.mesh);
-  r.source_face = std::move(sub.parent_face);
-  return r;
+  return cut_faces(surface, centres.size(), [&](size_t k, const std::array<Vec3, 3>& c) {
+    bool hit = false;
+    for (const Vec3& p : c) hit = hit || (p - centres[k]).norm() < reach;
+    return hit;
+  });
 }
 
 }  // namespace spiralcool
