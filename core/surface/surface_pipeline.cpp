@@ -46,9 +46,12 @@ constexpr double kReportSamplesPerPitch = 10.0;
 /// Points farther apart than this along an axis count as on different turns: even the innermost
 /// turn, about W/2 round the peak, is ≈ πW long, so a point's own stretch is never its neighbour.
 constexpr double kTurnSeparationPitches = 3.0;
+/// A candidate that misses its spacing or its coverage target scores this much lower per target
+/// missed (a share, as the margins are): a near miss on both loses to a near miss on one.
+constexpr double kMissedTarget = 0.05;
 /// A disqualified candidate (failed drag, crossing, crowded turns) scores this much lower: more
-/// than the whole range of the qualified ones' margins (−1 … 1).
-constexpr double kDisqualified = 2.0;
+/// than the whole range of the qualified ones' margins (−1.1 … 1).
+constexpr double kDisqualified = 2.2;
 /// The winding field's plateau round the peak, where θ is left undefined.
 constexpr double kWindingPlateauPitches = 0.25;
 /// The two winding fields tried with fixed boundary: an even climb, and a lane change over 3W.
@@ -100,12 +103,16 @@ class RegionCandidates {
     ranking_.resolution_mm = W_ / kRankingSamplesPerPitch;
   }
 
-  /// The candidate farthest from failing its worse target (spacing or coverage); a failed drag or
-  /// trace, an axis crossing itself or turns closer than the separation limit (or the tubes' gap)
-  /// disqualify.
+  /// The candidate farthest from failing its worse target (spacing or coverage), less a share for
+  /// each target it misses; a failed drag or trace, an axis crossing itself or turns closer than
+  /// the separation limit (or the tubes' gap) disqualify.
   double score(const ChannelAxis& a) const {
-    const double margin =
-        std::min(a.spacing_share - o_.spacing_min_share, a.coverage_share - o_.min_coverage);
+    const double spacing = a.spacing_share - o_.spacing_min_share;
+    const double cover = a.coverage_share - o_.min_coverage;
+    // Each target missed costs kMissedTarget more: of two near misses, the one that passes one of
+    // its checks wins.
+    const double margin = std::min(spacing, cover) -
+                          kMissedTarget * ((spacing < 0 ? 1.0 : 0.0) + (cover < 0 ? 1.0 : 0.0));
     const bool crowded = a.turn_separation_mm < o_.min_separation() ||
                          (o_.min_turn_gap_mm > 0 && a.turn_separation_mm < o_.min_turn_gap_mm);
     const bool disqualified =

@@ -586,13 +586,10 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
   // Every check passes but the core's coverage, which the bender's smallest radius (3 × OD) costs
-  // at its crown (docs/bending.md), and there the evenness of its turns (the best of its
-  // candidates trades a little of it for coverage). The tubes — legs included — are within the
-  // freeform bender's limits (radius, straights, tolerance), and their legs keep clear of every
-  // tube and the part.
+  // at its crown (docs/bending.md). The tubes — legs included — are within the freeform bender's
+  // limits (radius, straights, tolerance), and their legs keep clear of every tube and the part.
   for (const auto& c : report["checks"]) {
-    const bool crown = c["name"] == "turn_spacing" && c["channel"] == "core-1";
-    if (c["name"] != "coverage" && !crown) {
+    if (c["name"] != "coverage") {
       EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
     }
   }
