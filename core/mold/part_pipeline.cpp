@@ -90,6 +90,10 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   std::map<std::string, int> channels_in_half;  // numbers run over a half's pieces
   std::vector<WorkingSurface> candidates;
   int pieces = 0;  // the halves' connected pieces, numbered over both
+  // What a turn round a pin or a hole needs: the fairing's aim at the bend radius, the margin out.
+  KeepOutLayout layout;
+  layout.bend_radius_mm = FairingOptions().margin * so.spiral.bend_radius_mm;
+  layout.margin_mm = so.spiral.margin();
   for (MoldHalf* half : {&d.halves.cavity, &d.halves.core}) {
     // An ejector pin runs into one half only: the core, for the usual direction −draw.
     std::vector<KeepOut> zones;
@@ -97,9 +101,6 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
     for (const KeepOut& z : o.keep_outs)
       if (keep_out_in_half(z, o.halves.draw, side)) zones.push_back(z);
     if (!zones.empty()) {
-      KeepOutLayout layout;
-      layout.bend_radius_mm = FairingOptions().margin * so.spiral.bend_radius_mm;
-      layout.margin_mm = so.spiral.margin();
       KeepOutCut cut = cut_keep_outs(half->mesh, zones, o.tube_radius_mm, layout);
       d.keep_out_faces += cut.removed_faces;
       d.keep_out_area_mm2 += cut.removed_area_mm2;
@@ -107,9 +108,6 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
     }
     // Holes of its own too small to bend round, widened to the bend radius as a pin's cut is.
     if (o.widen_small_holes && so.spiral.bend_radius_mm > 0) {
-      KeepOutLayout layout;
-      layout.bend_radius_mm = FairingOptions().margin * so.spiral.bend_radius_mm;
-      layout.margin_mm = so.spiral.margin();
       KeepOutCut cut = widen_small_holes(half->mesh, layout);
       d.widened_holes += static_cast<int>(cut.faces_per_zone.size());
       d.widened_hole_area_mm2 += cut.removed_area_mm2;
