@@ -503,11 +503,7 @@ TubeFit fit_freeform(const std::vector<Vec3>& axis, const FreeformOptions& o) {
                              double setting) {
     return measure_path(fillet_lengths(v, t, o.min_straight_mm, o.min_clr_mm), setting);
   };
-  auto tight = [&](const TubeFit& f) {
-    int n = 0;
-    for (size_t i = 1; i <= f.path.bends(); ++i) n += f.path.clr[i] < o.min_clr_mm;
-    return n;
-  };
+  auto tight = [&](const TubeFit& f) { return f.path.bends_tighter_than(o.min_clr_mm); };
   // Within the tolerance first, then fewer bends below the smallest radius, then fewer bends, then
   // the smaller deviation.
   auto better = [&](const TubeFit& a, const TubeFit& b) {  // is a better than b?

@@ -42,13 +42,6 @@ RouteInput route_input(const ChannelTubeInput& c, const std::vector<Vec3>& axis,
 /// Ends shortened for a hooked last bend at most this many times.
 constexpr int kMaxHookTrims = 3;
 
-/// Bends of the path tighter than min_clr.
-int tight_bends(const TubePath& p, double min_clr) {
-  int n = 0;
-  for (size_t i = 1; i <= p.bends(); ++i) n += p.clr[i] < min_clr;
-  return n;
-}
-
 TubeDesign fitted(const ChannelTubeInput& c, const std::vector<Vec3>& axis, const TubeOptions& o) {
   try {
     return design_tube(axis, o);
@@ -132,7 +125,8 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       const double in_mm = t.trimmed_inlet_mm + (at_inlet ? hook(1, 0) : 0.0);
       const double out_mm = t.trimmed_outlet_mm + (at_outlet ? hook(bends, bends + 1) : 0.0);
       std::optional<ChannelTube> shorter = attempt(in_mm, out_mm, false, now);
-      if (!shorter || tight_bends(shorter->tube.fit.path, min_clr) >= tight_bends(p, min_clr))
+      if (!shorter ||
+          shorter->tube.fit.path.bends_tighter_than(min_clr) >= p.bends_tighter_than(min_clr))
         break;
       t = std::move(*shorter);
       clash = now;

@@ -18,6 +18,12 @@ struct TubePath {
   std::vector<Vec3> points;
   std::vector<double> clr;
   size_t bends() const { return points.size() < 2 ? 0 : points.size() - 2; }
+  /// Bends with a centre-line radius below min_clr.
+  int bends_tighter_than(double min_clr) const {
+    int n = 0;
+    for (size_t i = 1; i <= bends(); ++i) n += clr[i] < min_clr;
+    return n;
+  }
 };
 
 /// One row of the LRA table: bend i (from 1) with the straight before it, the rotation of its plane
