@@ -77,19 +77,33 @@ double surface_area(const Mesh& mesh) {
   return a;
 }
 
-int boundary_loop_count(const Mesh& mesh) {
+BoundaryLoops boundary_loops(const Mesh& mesh) {
+  BoundaryLoops loops;
   std::vector<char> seen(mesh.n_halfedges(), 0);
-  int loops = 0;
   for (auto h : mesh.halfedges()) {
     if (!mesh.is_boundary(h) || seen[h.idx()]) continue;
-    ++loops;
+    std::vector<int> loop;
+    double length = 0;
     auto cur = h;
     do {
       seen[cur.idx()] = 1;
+      loop.push_back(mesh.from_vertex_handle(cur).idx());
+      length += mesh.calc_edge_length(cur);
       cur = mesh.next_halfedge_handle(cur);
     } while (cur != h && !seen[cur.idx()]);
+    loops.vertices.push_back(std::move(loop));
+    loops.length_mm.push_back(length);
   }
   return loops;
+}
+
+int BoundaryLoops::longest() const {
+  if (length_mm.empty()) return -1;
+  return static_cast<int>(std::max_element(length_mm.begin(), length_mm.end()) - length_mm.begin());
+}
+
+int boundary_loop_count(const Mesh& mesh) {
+  return static_cast<int>(boundary_loops(mesh).vertices.size());
 }
 
 }  // namespace spiralcool

@@ -54,6 +54,16 @@ double bounding_box_diagonal(const Mesh& mesh);
 /// Total area of the mesh (mm²).
 double surface_area(const Mesh& mesh);
 
+/// The closed boundary loops (chains of boundary half-edges), in the order of their first
+/// half-edge: each loop's vertices (the half-edges' start vertices, in walking order) and length.
+struct BoundaryLoops {
+  std::vector<std::vector<int>> vertices;
+  std::vector<double> length_mm;
+  /// The longest loop's index (a region's outside); −1 without loops.
+  int longest() const;
+};
+BoundaryLoops boundary_loops(const Mesh& mesh);
+
 /// Number of closed boundary loops (chains of boundary half-edges).
 int boundary_loop_count(const Mesh& mesh);
 

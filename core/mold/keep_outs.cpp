@@ -87,36 +87,20 @@ KeepOutCut cut_keep_outs(const Mesh& surface, const std::vector<KeepOut>& zones,
 
 KeepOutCut widen_small_holes(const Mesh& surface, const KeepOutLayout& layout) {
   const double reach = layout.bend_radius_mm - layout.margin_mm;
-  // The boundary loops, each as its vertices' positions, from its halfedges.
-  std::vector<std::vector<Vec3>> loops;
-  std::vector<char> seen(surface.n_halfedges(), 0);
-  for (auto h : surface.halfedges()) {
-    if (!surface.is_boundary(h) || seen[h.idx()]) continue;
-    std::vector<Vec3> loop;
-    for (auto g = h; !seen[g.idx()]; g = surface.next_halfedge_handle(g)) {
-      seen[g.idx()] = 1;
-      loop.push_back(surface.point(surface.to_vertex_handle(g)));
-    }
-    loops.push_back(std::move(loop));
-  }
+  // Every loop but the longest (the surface's outside) whose edge lies within reach of its centre.
+  const BoundaryLoops loops = boundary_loops(surface);
   std::vector<Vec3> centres;
-  if (reach > 0 && loops.size() > 1) {
-    auto length = [](const std::vector<Vec3>& l) {
-      double s = 0;
-      for (size_t i = 0; i < l.size(); ++i) s += (l[(i + 1) % l.size()] - l[i]).norm();
-      return s;
-    };
-    size_t outside = 0;
-    for (size_t i = 1; i < loops.size(); ++i)
-      if (length(loops[i]) > length(loops[outside])) outside = i;
-    for (size_t i = 0; i < loops.size(); ++i) {
-      if (i == outside) continue;
-      Vec3 c = Vec3::Zero();
-      for (const Vec3& p : loops[i]) c += p / static_cast<double>(loops[i].size());
-      double radius = 0;
-      for (const Vec3& p : loops[i]) radius = std::max(radius, (p - c).norm());
-      if (radius < reach) centres.push_back(c);
-    }
+  const int outside = loops.longest();
+  for (int i = 0; reach > 0 && i < static_cast<int>(loops.vertices.size()); ++i) {
+    if (i == outside) continue;
+    const std::vector<int>& loop = loops.vertices[i];
+    Vec3 c = Vec3::Zero();
+    for (int v : loop)
+      c += surface.point(surface.vertex_handle(v)) / static_cast<double>(loop.size());
+    double radius = 0;
+    for (int v : loop)
+      radius = std::max(radius, (surface.point(surface.vertex_handle(v)) - c).norm());
+    if (radius < reach) centres.push_back(c);
   }
   return cut_faces(surface, centres.size(), [&](size_t k, const std::array<Vec3, 3>& c) {
     bool hit = false;

@@ -98,27 +98,15 @@ int parent_edge(const Mesh& parent, int a, int b) {
 /// length) from the longest loop to each other loop in turn, merging the loop reached each time.
 std::vector<int> hole_cuts(const Mesh& parent, const Submesh& s) {
   const Mesh& m = s.mesh;
+  const BoundaryLoops boundary = boundary_loops(m);
   std::vector<int> loop_of(m.n_vertices(), -1);
-  std::vector<double> loop_length;
-  std::vector<char> seen(m.n_halfedges(), 0);
-  for (auto h : m.halfedges()) {
-    if (!m.is_boundary(h) || seen[h.idx()]) continue;
-    const int id = static_cast<int>(loop_length.size());
-    double len = 0;
-    auto cur = h;
-    do {
-      seen[cur.idx()] = 1;
-      loop_of[m.from_vertex_handle(cur).idx()] = id;
-      len += m.calc_edge_length(cur);
-      cur = m.next_halfedge_handle(cur);
-    } while (cur != h);
-    loop_length.push_back(len);
-  }
-  const int loops = static_cast<int>(loop_length.size());
+  for (size_t id = 0; id < boundary.vertices.size(); ++id)
+    for (int v : boundary.vertices[id]) loop_of[v] = static_cast<int>(id);
+  const int loops = static_cast<int>(boundary.vertices.size());
   std::vector<int> cuts;
   if (loops < 2) return cuts;
   std::vector<char> joined(loops, 0);
-  joined[std::max_element(loop_length.begin(), loop_length.end()) - loop_length.begin()] = 1;
+  joined[boundary.longest()] = 1;
   const double inf = std::numeric_limits<double>::infinity();
   for (int round = 1; round < loops; ++round) {
     std::vector<double> dist(m.n_vertices(), inf);

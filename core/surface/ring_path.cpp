@@ -204,24 +204,11 @@ Levels ring_levels(const Mesh& mesh, const std::vector<double>& bdm, const Spira
 /// Distance along edges from the longest boundary loop (the outer one of a region with a hole).
 std::vector<double> distance_from_outer_loop(const Mesh& mesh) {
   const int nv = static_cast<int>(mesh.n_vertices());
+  const BoundaryLoops boundary = boundary_loops(mesh);
   std::vector<int> loop_of(nv, -1);
-  std::vector<double> loop_length;
-  std::vector<char> seen(mesh.n_halfedges(), 0);
-  for (auto h : mesh.halfedges()) {
-    if (!mesh.is_boundary(h) || seen[h.idx()]) continue;
-    const int id = static_cast<int>(loop_length.size());
-    double len = 0;
-    auto cur = h;
-    do {
-      seen[cur.idx()] = 1;
-      loop_of[mesh.from_vertex_handle(cur).idx()] = id;
-      len += mesh.calc_edge_length(cur);
-      cur = mesh.next_halfedge_handle(cur);
-    } while (cur != h);
-    loop_length.push_back(len);
-  }
-  const int outer = static_cast<int>(std::max_element(loop_length.begin(), loop_length.end()) -
-                                     loop_length.begin());
+  for (size_t id = 0; id < boundary.vertices.size(); ++id)
+    for (int v : boundary.vertices[id]) loop_of[v] = static_cast<int>(id);
+  const int outer = boundary.longest();
   std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
