@@ -155,8 +155,7 @@ TubePath fillet_lengths(const std::vector<Vec3>& v, std::vector<double> t, doubl
   const size_t n = v.size();
   std::vector<double> half_tan(n, 0.0), floor(n, 0.0);
   for (size_t i = 1; i + 1 < n; ++i) {
-    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    half_tan[i] = std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+    half_tan[i] = half_turn_tan(v[i - 1], v[i], v[i + 1]);
     floor[i] = std::min(t[i], min_clr * half_tan[i]);
   }
   // One pass from the inlet: cutting t[k + 1] for segment k only helps segment k + 1.
@@ -203,10 +202,7 @@ TubePath fillet(const std::vector<Vec3>& v, double min_straight, double min_clr)
 TubePath widened_to_min_clr(const TubePath& path, size_t bend, double min_straight,
                             double min_clr) {
   std::vector<Vec3> v = path.points;
-  auto half_tan = [&](size_t i) {
-    const Vec3 u0 = (v[i] - v[i - 1]).normalized(), u1 = (v[i + 1] - v[i]).normalized();
-    return std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
-  };
+  auto half_tan = [&](size_t i) { return half_turn_tan(v[i - 1], v[i], v[i + 1]); };
   // Each vertex's radius (the ends have none); its tangent length follows from its angle, which
   // changes when a neighbour moves.
   std::vector<double> radius(v.size(), 0.0);
@@ -246,8 +242,8 @@ TubePath widened_to_min_clr(const TubePath& path, size_t bend, double min_straig
   std::vector<double> t(v.size(), 0.0);
   for (size_t i = 1; i + 1 < v.size(); ++i) t[i] = tangent(i);
   TubePath out = fillet_lengths(v, t, min_straight, min_clr);
-  for (double& r :
-       out.clr)  // a radius set to min_clr comes back from its tangent length a hair off
+  // A radius set to min_clr comes back from its tangent length a hair off.
+  for (double& r : out.clr)
     if (r < min_clr && r > min_clr * (1 - 1e-9)) r = min_clr;
   return out;
 }

@@ -114,10 +114,8 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       const size_t bends = p.bends();
       if (bends < 2) break;
       auto hook = [&](size_t b, size_t end) {
-        const Vec3 u0 = (p.points[b] - p.points[b - 1]).normalized();
-        const Vec3 u1 = (p.points[b + 1] - p.points[b]).normalized();
-        const double half = 0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0));
-        return (p.points[b] - p.points[end]).norm() + p.clr[b] * std::tan(half);
+        return (p.points[b] - p.points[end]).norm() +
+               p.clr[b] * half_turn_tan(p.points[b - 1], p.points[b], p.points[b + 1]);
       };
       const bool at_inlet = p.clr[1] < min_clr, at_outlet = p.clr[bends] < min_clr;
       if (!at_inlet && !at_outlet) break;

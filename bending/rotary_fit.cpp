@@ -32,19 +32,14 @@ std::vector<size_t> greedy_chords(const std::vector<Vec3>& p, double within) {
   return v;
 }
 
-double half_tan(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 u0 = (b - a).normalized(), u1 = (c - b).normalized();
-  return std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
-}
-
 /// The polyline filleted at radius r. Of two bends whose tangents overlap on the straight between
 /// them, the gentler vertex is dropped; the measured deviation then decides whether that will do.
 TubePath filleted_at(std::vector<Vec3> v, double r) {
   for (bool merged = true; merged && v.size() > 2;) {
     merged = false;
     for (size_t k = 0; k + 1 < v.size(); ++k) {
-      const double t0 = k > 0 ? r * half_tan(v[k - 1], v[k], v[k + 1]) : 0.0;
-      const double t1 = k + 2 < v.size() ? r * half_tan(v[k], v[k + 1], v[k + 2]) : 0.0;
+      const double t0 = k > 0 ? r * half_turn_tan(v[k - 1], v[k], v[k + 1]) : 0.0;
+      const double t1 = k + 2 < v.size() ? r * half_turn_tan(v[k], v[k + 1], v[k + 2]) : 0.0;
       if (t0 + t1 <= (v[k + 1] - v[k]).norm() - 1e-9) continue;
       size_t drop;
       if (k == 0)
@@ -103,7 +98,7 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
   size_t lo_hint = 0;
   for (size_t k = 1; k + 2 < v.size();) {
     const Vec3 a = v[k - 1], b = v[k], c = v[k + 1], d = v[k + 2];
-    const double t0 = die * half_tan(a, b, c), t1 = die * half_tan(b, c, d);
+    const double t0 = die * half_turn_tan(a, b, c), t1 = die * half_turn_tan(b, c, d);
     const Vec3 u0 = (b - a).normalized(), u2 = (d - c).normalized();
     Vec3 x = Vec3::Zero();
     bool merge = (c - b).norm() - t0 - t1 < clamp && crossing_ahead(b, u0, c, u2, x) &&
@@ -111,8 +106,8 @@ std::vector<Vec3> merged_bends(std::vector<Vec3> v, const std::vector<Vec3>& axi
     if (merge) {
       // From where the arc before ends to where the arc after begins: those arcs cut their own
       // corners, and the axis follows them there.
-      const double ta = k >= 2 ? die * half_tan(v[k - 2], a, x) : 0.0;
-      const double td = k + 3 < v.size() ? die * half_tan(x, d, v[k + 3]) : 0.0;
+      const double ta = k >= 2 ? die * half_turn_tan(v[k - 2], a, x) : 0.0;
+      const double td = k + 3 < v.size() ? die * half_turn_tan(x, d, v[k + 3]) : 0.0;
       const Vec3 from = a + std::min(ta, 0.5 * (x - a).norm()) * u0;
       const Vec3 to = d - std::min(td, 0.5 * (d - x).norm()) * u2;
       const std::vector<Vec3> local = bend_polyline(from, x, to, die);

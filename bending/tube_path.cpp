@@ -122,4 +122,9 @@ double rigid_residual(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return worst;
 }
 
+double half_turn_tan(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u0 = (b - a).normalized(), u1 = (c - b).normalized();
+  return std::tan(0.5 * std::acos(std::clamp(u0.dot(u1), -1.0, 1.0)));
+}
+
 }  // namespace spiralcool

@@ -43,6 +43,10 @@ struct LraTable {
   double min_clr_mm = 0;       ///< smallest CLR (0 without bends)
 };
 
+/// tan(θ/2) of the turn θ at b between the straights a→b and b→c: a bend of radius r there has
+/// tangent length r·tan(θ/2).
+double half_turn_tan(const Vec3& a, const Vec3& b, const Vec3& c);
+
 /// The LRA table of a path by the contract's formulas. \throw InputError for fewer than two
 /// points, a non-finite coordinate, a zero-length segment, a straight reversal (180°: it has no
 /// intersection point; split it into two 90° bends) or a negative straight (the tangent lengths of
