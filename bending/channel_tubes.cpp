@@ -68,15 +68,13 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
   }
   const double spacing = o.clearance.tube_od_mm + o.clearance.min_tube_gap_mm;
   const double min_clr = bend_radius_mm(o.tube);
-  // Each channel is fitted and routed against the others' axes alone, so all side by side, each
-  // into its own slot.
-  std::vector<ChannelTube> out(channels.size());
-  tbb::parallel_for(size_t(0), channels.size(), [&](size_t i) {
+  // One channel fitted and routed against `base` (every axis, the part, the zones, and on a second
+  // round the other channels' legs): an end whose leg clashes is shortened and the axis fitted
+  // again, until clear or out of tries. `clash` says which ends stayed unclear.
+  auto design_one = [&](size_t i, const LegObstacles& base, std::array<bool, 2>& clash) {
     const ChannelTubeInput& c = channels[i];
-    // Legs for this channel alone against every axis, the part and the zones; an end whose leg
-    // clashes is shortened and the axis fitted again, until clear or out of tries.
     auto route = [&](ChannelTube& t) {
-      LegObstacles own = ob;
+      LegObstacles own = base;
       own.axes[i] = t.axis;
       RouteInput in = route_input(c, t.axis, t.tube.fit.path, o);
       in.own_axis = static_cast<int>(i);
@@ -104,7 +102,6 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
       clash = route(t);
       return t;
     };
-    std::array<bool, 2> clash;
     ChannelTube t = *attempt(0.0, 0.0, false, clash);
     // An end whose axis hooks tighter than the bender within its first bend (the place a fairing's
     // cut leaves it) cannot be bent there, nor moved, since the leg starts from it: the stretch
@@ -145,14 +142,48 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
     if ((clash[0] && t.trimmed_inlet_mm > hook_in) || (clash[1] && t.trimmed_outlet_mm > hook_out))
       t = *attempt(clash[0] ? hook_in : t.trimmed_inlet_mm,
                    clash[1] ? hook_out : t.trimmed_outlet_mm, false, clash);
-    out[i] = std::move(t);
-  });
-  // The final legs against each other too, and the checks.
-  std::vector<ChannelRoute> routes;
-  for (size_t i = 0; i < out.size(); ++i) {
-    routes.push_back(out[i].route);
-    ob.axes[i] = out[i].axis;
+    return t;
+  };
+  // Each channel is fitted and routed against the others' axes alone first, so all side by side,
+  // each into its own slot.
+  std::vector<ChannelTube> out(channels.size());
+  std::vector<std::array<bool, 2>> alone(channels.size());
+  tbb::parallel_for(size_t(0), channels.size(),
+                    [&](size_t i) { out[i] = design_one(i, ob, alone[i]); });
+  auto final_routes = [&] {
+    std::vector<ChannelRoute> routes;
+    for (size_t i = 0; i < out.size(); ++i) {
+      routes.push_back(out[i].route);
+      ob.axes[i] = out[i].axis;
+    }
+    return routes;
+  };
+  // Two channels' ends can lie side by side (a pocket's pass beside the spiral round it), and
+  // legs routed alone then run into each other: each channel whose leg clashes only with another
+  // one's legs is routed again, in channel order, with the others' legs as obstacles too.
+  {
+    const std::vector<ChannelRoute> routes = final_routes();
+    const std::vector<Check> first = leg_clashes(routes, ob);
+    for (size_t i = 0; i < out.size(); ++i) {
+      bool clashes_now = false;
+      for (const Check& k : first) clashes_now = clashes_now || k.channel == channels[i].id;
+      if (!clashes_now || alone[i][0] || alone[i][1]) continue;
+      LegObstacles with_legs = ob;
+      for (size_t j = 0; j < out.size(); ++j) {
+        if (j == i) continue;
+        for (const Leg* leg : {&out[j].route.inlet, &out[j].route.outlet}) {
+          with_legs.axes.push_back(leg->points);
+          with_legs.names.push_back(
+              channels[j].id + (leg == &out[j].route.inlet ? " (inlet leg)" : " (outlet leg)"));
+        }
+      }
+      std::array<bool, 2> clash;
+      ChannelTube again = design_one(i, with_legs, clash);
+      if (!clash[0] && !clash[1]) out[i] = std::move(again);
+    }
   }
+  // The final legs against each other too, and the checks.
+  const std::vector<ChannelRoute> routes = final_routes();
   const std::vector<Check> clashes = leg_clashes(routes, ob);
   for (ChannelTube& t : out) {
     try {

@@ -215,7 +215,8 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
         }
       }
     }
-    if (other_legs) {
+    // Obstacles past the routes' own axes (other legs given as axes) have no legs of their own.
+    if (other_legs && cj < other_legs->size()) {
       for (int f = 0; f < 2; ++f) {
         if (cj == own && f == static_cast<int>(outlet)) continue;
         const Leg& other = f == 0 ? (*other_legs)[cj].inlet : (*other_legs)[cj].outlet;
@@ -331,6 +332,9 @@ std::vector<Check> leg_clashes(const std::vector<ChannelRoute>& routes, const Le
   const ClosestPointQuery* on_part = part_query(ob, own_query);
   std::vector<std::string> names;
   for (const ChannelRoute& r : routes) names.push_back(r.id);
+  // Obstacles past the routes (other legs given as axes) are named by the obstacles.
+  for (size_t j = names.size(); j < ob.axes.size(); ++j)
+    names.push_back(j < ob.names.size() ? ob.names[j] : "?");
   std::vector<Check> out;
   for (size_t ci = 0; ci < routes.size(); ++ci)
     for (int e = 0; e < 2; ++e)

@@ -444,6 +444,17 @@ Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, const Job& job,
   return t;
 }
 
+/// Each working surface's coverage measured again on its tubes' centre lines as built: legs
+/// included, the ends shortened for them left out.
+void measure_built_coverage(PartDesign& d, const Tubes& t, const PartPipelineOptions& o) {
+  for (WorkingSurface& s : d.surfaces) {
+    std::vector<std::vector<Vec3>> lines;
+    for (size_t i = 0; i < t.routes.size(); ++i)
+      if (d.channel_surface[i] == s.name) lines.push_back(t.routes[i].path);
+    measure_built_coverage(s.design, s.mesh, lines, o.surface);
+  }
+}
+
 /// Wall time per stage of a command, for report.json's timing_ms.
 class Stopwatch {
  public:
@@ -569,14 +580,15 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   PartDesign design = part_design(part, options, console);
   clock.skip();  // the part pipeline times its own stages
 
-  const std::optional<TubeSuggestion> suggestion =
-      tube_suggestion(job, part, design, options, console);
-  clock.lap("tube_suggestion");
-
   console.progress("legs, tubes and bending tables");
   const Tubes tubes =
       channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
+  measure_built_coverage(design, tubes, options);
   clock.lap("tubes");
+
+  const std::optional<TubeSuggestion> suggestion =
+      tube_suggestion(job, part, design, options, console);
+  clock.lap("tube_suggestion");
 
   write_outputs(out, job, part, design, tubes, suggestion, clock);
   out.commit();

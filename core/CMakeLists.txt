@@ -37,6 +37,8 @@ add_library(spiralcool_core STATIC
   mold/part_pipeline.h
   mold/part_pipeline.cpp
   # surface/: boundary distance, contours, decomposition, spirals, fairing, axis measures
+  surface/bare_pockets.h
+  surface/bare_pockets.cpp
   surface/boundary_distance.h
   surface/boundary_distance.cpp
   surface/contours.h

@@ -90,6 +90,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
               {"status", out.status},
               {"status_detail", out.detail.empty() ? json() : json(out.detail)},
               {"channel", out.channel.empty() ? json() : json(out.channel)},
+              {"pocket_channels", out.pocket_channels},
               {"uncovered_area_mm2", num(out.uncovered_area_mm2)}};
     if (!reg.note.empty()) j["note"] = reg.note;
     regions.push_back(j);
@@ -105,6 +106,7 @@ nlohmann::json surface_report(const SurfaceReportInputs& in, const Mesh& mesh,
                         {"axis_length_mm", num(c.length_mm)},
                         {"turns", c.turns},
                         {"linking", c.linking},
+                        {"pocket", c.pocket},
                         {"end", to_string(c.end)},
                         {"end_bdm_mm", num(c.end_value_mm)},
                         {"area_inside_last_turn_mm2", num(c.area_inside_mm2)},

@@ -29,6 +29,7 @@ add_executable(core_tests
   core/surface/winding_spiral_test.cpp
   core/surface/fermat_test.cpp
   core/surface/ring_path_test.cpp
+  core/surface/bare_pockets_test.cpp
   core/surface/ridge_pass_test.cpp
   core/surface/axis_fairing_test.cpp
   core/surface/axis_quality_test.cpp

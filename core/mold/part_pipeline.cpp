@@ -206,8 +206,10 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       d.channels.push_back(c);
       d.channel_surface.push_back(s.name);
     }
-    for (auto& out : s.design.outcomes)
+    for (auto& out : s.design.outcomes) {
       if (!out.channel.empty()) out.channel = rename[out.channel];
+      for (std::string& p : out.pocket_channels) p = rename[p];
+    }
     for (auto& check : s.design.checks)
       if (!check.channel.empty()) check.channel = rename[check.channel];
     d.surfaces.push_back(std::move(s));

@@ -2,12 +2,17 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/point_tree.h"
 #include "core/stage_timer.h"
+#include "core/surface/bare_pockets.h"
 #include "core/surface/fermat.h"
 #include "core/surface/ridge_pass.h"
 #include "core/surface/ring_path.h"
@@ -52,6 +57,8 @@ constexpr double kMissedTarget = 0.05;
 /// A disqualified candidate (failed drag, crossing, crowded turns) scores this much lower: more
 /// than the whole range of the qualified ones' margins (−1.1 … 1).
 constexpr double kDisqualified = 2.2;
+/// A bare pocket's faces are at least this many pitches from the channel round it.
+constexpr double kPocketMinClearancePitches = 0.5;
 /// The winding field's plateau round the peak, where θ is left undefined.
 constexpr double kWindingPlateauPitches = 0.25;
 /// The two winding fields tried with fixed boundary: an even climb, and a lane change over 3W.
@@ -113,11 +120,15 @@ class RegionCandidates {
     // its checks wins.
     const double margin = std::min(spacing, cover) -
                           kMissedTarget * ((spacing < 0 ? 1.0 : 0.0) + (cover < 0 ? 1.0 : 0.0));
+    return margin - (disqualified(a) ? kDisqualified : 0.0);
+  }
+
+  /// A failed drag or trace, an axis crossing itself, or turns closer than the separation limit
+  /// (or the tubes' gap).
+  bool disqualified(const ChannelAxis& a) const {
     const bool crowded = a.turn_separation_mm < o_.min_separation() ||
                          (o_.min_turn_gap_mm > 0 && a.turn_separation_mm < o_.min_turn_gap_mm);
-    const bool disqualified =
-        a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
-    return margin - (disqualified ? kDisqualified : 0.0);
+    return a.drag_failures > 0 || a.min_self_distance_mm < kCrossingMm || crowded;
   }
 
   /// How §3's spiral on the region ended (kNoContour before lay()).
@@ -324,8 +335,64 @@ void why_no_channel(RegionOutcome& out, const Region& region, SpiralEnd end,
   }
 }
 
+/// The decomposition's options as the pipeline's set them.
+DecompositionOptions decomposition_options(const SurfacePipelineOptions& o) {
+  DecompositionOptions dopt;
+  dopt.omega_mm = o.spiral.pitch_mm;
+  dopt.offset_mm = o.spiral.margin();
+  dopt.refine = o.refine;
+  dopt.max_depth = o.max_depth;
+  dopt.max_regions = o.max_regions;
+  dopt.ring_holes = o.pattern == Pattern::kSpiral &&
+                    (o.linking == Linking::kBest || o.linking == Linking::kRings);
+  return dopt;
+}
+
+/// Channels laid in the bare pockets `c` leaves in its region (bare_pockets.h): each pocket is
+/// decomposed, and each of its ω-simple regions gets its best candidate — kept only when it
+/// passes its own checks (qualified, its spacing held where it has turns), so that a pocket adds
+/// cover and never a failure, and when it keeps the separation limit and the tubes' gap from `c`.
+/// `pocket_area_mm2` gains the area of each region a channel was kept in.
+std::vector<ChannelAxis> pocket_channels(const Region& region, const ChannelAxis& c,
+                                         const SurfacePipelineOptions& o, double& pocket_area_mm2) {
+  const double W = o.spiral.pitch_mm, margin = o.spiral.margin();
+  BarePocketOptions po;
+  // Bare this far from c and the margin in again: a pocket's channel lies about W from c.
+  po.clearance_mm = std::max(W - margin, kPocketMinClearancePitches * W);
+  po.min_depth_mm = po.clearance_mm + margin;
+  po.min_area_mm2 = M_PI * W * W;  // a disk 2W across: a region that wide always gets a channel
+  std::vector<ChannelAxis> out;
+  if (c.points.empty()) return out;
+  PointCloud cloud;
+  cloud.pts = c.points;
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  const double limit = std::max(o.min_separation(), o.min_turn_gap_mm);
+  for (const Mesh& pocket : bare_pockets(region.mesh.mesh, {c.points}, po)) {
+    const DecompositionResult dec = decompose(pocket, decomposition_options(o));
+    for (const Region& r : dec.regions) {
+      if (!r.omega_simple) continue;
+      RegionCandidates candidates(r, o);
+      const std::vector<ChannelAxis> found = candidates.lay();
+      const ChannelAxis* best = nullptr;
+      for (const ChannelAxis& a : found)
+        if (!best || candidates.score(a) > candidates.score(*best)) best = &a;
+      if (!best || candidates.disqualified(*best)) continue;
+      if (best->turns >= 2 && best->spacing_share < o.spacing_min_share) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec3& p : best->points) nearest = std::min(nearest, nearest_squared(tree, p));
+      if (std::sqrt(nearest) < limit) continue;
+      out.push_back(*best);
+      out.back().pocket = true;
+      pocket_area_mm2 += r.area_mm2;
+    }
+  }
+  return out;
+}
+
 /// Every region's outcome: the best of its candidates becomes its channel, numbered in region
-/// order; a region without a candidate, or not ω-simple, keeps its whole area uncovered.
+/// order, followed by its pockets' channels; a region without a candidate, or not ω-simple, keeps
+/// its whole area uncovered.
 void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptions& o) {
   d.face_region.assign(mesh.n_faces(), 0);
   for (const Region& region : d.decomposition.regions) {
@@ -352,7 +419,19 @@ void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptio
     out.status = "channel";
     out.uncovered_area_mm2 = c.area_inside_mm2;
     for (int f : region.faces) d.face_region[f] = region.id;
+    std::vector<ChannelAxis> pockets;
+    double pocket_area = 0;
+    if (o.fill_pockets) pockets = pocket_channels(region, c, o, pocket_area);
     d.channels.push_back(std::move(c));
+    if (!pockets.empty())
+      out.uncovered_area_mm2 = std::max(0.0, out.uncovered_area_mm2 - pocket_area);
+    for (ChannelAxis& p : pockets) {
+      p.id = std::to_string(d.channels.size() + 1);
+      p.region = region.id;
+      out.pocket_channels.push_back(p.id);
+      out.uncovered_area_mm2 += p.area_inside_mm2;
+      d.channels.push_back(std::move(p));
+    }
     d.outcomes.push_back(out);
   }
 }
@@ -382,6 +461,16 @@ std::vector<Check> surface_checks(const SurfaceDesign& d, const SurfacePipelineO
   return checks;
 }
 
+/// Coverage as reported: sampled finely, within coverage_radius·W of an axis, where BDM > W/2.
+CoverageOptions report_coverage_options(const SurfacePipelineOptions& o) {
+  const double W = o.spiral.pitch_mm;
+  CoverageOptions co;
+  co.radius_mm = o.coverage_radius * W;
+  co.min_boundary_mm = 0.5 * W;
+  co.resolution_mm = W / kReportSamplesPerPitch;
+  return co;
+}
+
 }  // namespace
 
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) {
@@ -401,31 +490,29 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
     throw InputError("the surface is closed (no boundary loop); a working surface must be open");
   timer.lap("boundary_distance");
 
-  DecompositionOptions dopt;
-  dopt.omega_mm = W;
-  dopt.offset_mm = o.spiral.margin();
-  dopt.refine = o.refine;
-  dopt.max_depth = o.max_depth;
-  dopt.max_regions = o.max_regions;
+  DecompositionOptions dopt = decomposition_options(o);
   dopt.surface_bdm = &d.bdm.distance;
-  dopt.ring_holes = o.pattern == Pattern::kSpiral &&
-                    (o.linking == Linking::kBest || o.linking == Linking::kRings);
   d.decomposition = decompose(mesh, dopt);
   timer.lap("decomposition");
 
   lay_channels(d, mesh, o);
   timer.lap("spiral");
 
-  CoverageOptions co;
-  co.radius_mm = o.coverage_radius * W;
-  co.min_boundary_mm = 0.5 * W;
-  co.resolution_mm = W / kReportSamplesPerPitch;
   std::vector<std::vector<Vec3>> axes;
   for (const auto& c : d.channels) axes.push_back(c.points);
-  d.coverage = coverage(mesh, d.bdm.distance, axes, co);
+  d.coverage = coverage(mesh, d.bdm.distance, axes, report_coverage_options(o));
   d.checks = surface_checks(d, o);
   timer.lap("checks");
   return d;
+}
+
+void measure_built_coverage(SurfaceDesign& d, const Mesh& mesh,
+                            const std::vector<std::vector<Vec3>>& centre_lines,
+                            const SurfacePipelineOptions& o) {
+  d.coverage = coverage(mesh, d.bdm.distance, centre_lines, report_coverage_options(o));
+  for (Check& c : d.checks)
+    if (c.name == "coverage" && c.channel.empty())
+      c = Check::at_least("coverage", d.coverage.share(), o.min_coverage);
 }
 
 }  // namespace spiralcool

@@ -56,6 +56,9 @@ struct SurfacePipelineOptions {
   double min_turn_gap_mm = 0;
   /// Where a channel may leave the surface, outward, to stay bendable (none: it stays on it).
   StandoffRoom standoff;
+  /// Lay channels in the bare pockets a region's channel leaves (bare_pockets.h), each the pitch
+  /// from it.
+  bool fill_pockets = true;
   /// The separation limit as used: min_separation_mm, or W / 2.
   double min_separation() const { return min_separation_mm.value_or(0.5 * spiral.pitch_mm); }
 };
@@ -95,6 +98,9 @@ struct ChannelAxis {
   double max_standoff_mm = 0;  ///< the largest of them
   Vec3 max_standoff_at = Vec3::Zero();
   double standoff_length_mm = 0;  ///< length of axis more than kStoodOffMm off the surface
+  /// Laid in a bare pocket its region's first channel left (bare_pockets.h), not in the region's
+  /// own decomposition.
+  bool pocket = false;
 };
 
 /// An axis point this far (mm) off its working surface counts as stood off in the report.
@@ -107,8 +113,12 @@ struct RegionOutcome {
   /// "channel", or why it has none: "no bendable turn", "narrower than the margin", "too small"
   /// (its outermost contour is shorter than two pitches), "not omega-simple".
   std::string status;
-  std::string detail;             ///< the figures behind a status other than "channel"
-  double uncovered_area_mm2 = 0;  ///< inside the last turn, or the whole region without channel
+  std::string detail;  ///< the figures behind a status other than "channel"
+  /// The channels laid in the bare pockets its channel left, in the order laid.
+  std::vector<std::string> pocket_channels;
+  /// Inside the last turn and in no pocket with a channel, plus what the pockets' channels leave
+  /// inside their own last turns; or the whole region without channel.
+  double uncovered_area_mm2 = 0;
 };
 
 struct SurfaceDesign {
@@ -127,6 +137,13 @@ struct SurfaceDesign {
 /// in it (reported with its area) or it could not be made ω-simple within the bounds.
 /// \throw InputError for a closed surface or invalid options.
 SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& options);
+
+/// The surface's coverage measured again on its channels as built — `centre_lines`, each channel's
+/// tube centre line with its legs, without what was shortened for them — and its coverage check
+/// with it: the legs' roots still cool the surface they rise from, a dropped end does not.
+void measure_built_coverage(SurfaceDesign& design, const Mesh& mesh,
+                            const std::vector<std::vector<Vec3>>& centre_lines,
+                            const SurfacePipelineOptions& options);
 
 /// Text for a SpiralEnd, as written in reports.
 const char* to_string(SpiralEnd end);

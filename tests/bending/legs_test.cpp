@@ -219,3 +219,37 @@ TEST(Legs, AHookedEndIsDroppedRatherThanBentTighterThanTheBender) {
     }
   }
 }
+
+// Two channels whose ends face each other 36 mm apart, 10 mm to the side: each leg, routed alone,
+// keeps clear of the other's axis, but the two rise through the same place. The second channel is
+// routed again with the first one's legs as obstacles, and then no two legs come closer than
+// OD + gap (a pocket's pass beside the spiral round it, on the helmet's crown, is such a pair).
+TEST(Legs, LegsThatClashOnlyWithEachOtherAreRoutedApart) {
+  auto line = [](Vec3 a, Vec3 b) {
+    std::vector<Vec3> p;
+    for (int i = 0; i <= 200; ++i) p.push_back(a + (b - a) * (i / 200.0));
+    return p;
+  };
+  ChannelTubesOptions o;
+  o.legs = block_options();
+  o.legs.bend_radius_mm = 36;
+  o.legs.block = {-100, -100, -50, 500, 100, 100};
+  const std::vector<ChannelTubeInput> in = {
+      {"1", line({0, 0, 0}, {200, 0, 0}), Vec3::UnitZ(), false},
+      {"2", line({436, 10, 0}, {236, 10, 0}), Vec3::UnitZ(), false}};
+  const auto tubes = design_channel_tubes(in, o);
+  ASSERT_EQ(tubes.size(), 2u);
+  for (const auto& t : tubes)
+    for (const auto& c : t.tube.checks)
+      if (c.name == "leg_clashes") {
+        EXPECT_EQ(c.value, 0.0) << t.route.id;
+      }
+  // Independently: the outlet legs, the ones that face each other, and every other pair.
+  const double limit = o.clearance.tube_od_mm + o.clearance.min_tube_gap_mm;
+  double nearest = 1e300;
+  for (const Leg* a : {&tubes[0].route.inlet, &tubes[0].route.outlet})
+    for (const Leg* b : {&tubes[1].route.inlet, &tubes[1].route.outlet})
+      for (const Vec3& p : a->points)
+        for (const Vec3& q : b->points) nearest = std::min(nearest, (p - q).norm());
+  EXPECT_GE(nearest, limit - 0.6);  // sampled every step_mm
+}

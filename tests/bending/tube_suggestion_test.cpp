@@ -36,21 +36,22 @@ TEST(TubeSuggestion, TheTableIsTheStandardCopperSizesSmallestFirst) {
 }
 
 TEST(TubeSuggestion, TheLargestSmallerTubeThatReachesTheTargetIsNamed) {
-  // A 15 mm tube (R 45) covers the helmet poorly. Laid out again, 12 × 1 (R 36) still leaves one
-  // surface (the core's crown) below 0.9 and 10 × 1 (R 30) reaches it on both: the suggestion
-  // stops there, with each size's figures.
+  // A 15 mm tube (R 45) covers the helmet poorly. Held to a target of 0.93, 12 × 1 (R 36) still
+  // leaves one surface (the core, round its crown) below it when laid out again, and 10 × 1
+  // (R 30) reaches it on both: the suggestion stops there, with each size's figures.
   const Mesh helmet = make_helmet_part();
   const PartPipelineOptions asked = helmet_options(15);
   const PartDesign asked_design = design_part(helmet, asked);
   TubeSuggestionOptions o;
+  o.target = 0.93;
   o.asked_od_mm = 15;
   o.min_tube_gap_mm = 2;
   const TubeSuggestion s = suggest_tube(helmet, asked, o);
-  EXPECT_LT(worst_surface_coverage(asked_design), 0.9);
+  EXPECT_LT(worst_surface_coverage(asked_design), o.target);
   ASSERT_EQ(s.tried.size(), 2u);
   EXPECT_EQ(s.tried[0].tube.od_mm, 12);
   EXPECT_FALSE(s.tried[0].reaches);
-  EXPECT_LT(s.tried[0].worst_surface, 0.9);
+  EXPECT_LT(s.tried[0].worst_surface, o.target);
   EXPECT_LE(s.tried[0].worst_surface, s.tried[0].coverage);  // the worst is no more than the whole
   // The smaller tube does cover more.
   EXPECT_GT(s.tried[0].coverage, area_weighted_coverage(asked_design));
@@ -58,6 +59,6 @@ TEST(TubeSuggestion, TheLargestSmallerTubeThatReachesTheTargetIsNamed) {
   EXPECT_EQ(s.tried[1].bend_radius_mm, 30);
   ASSERT_TRUE(s.suggested);
   EXPECT_EQ(s.suggested->tube.od_mm, 10);
-  EXPECT_GE(s.suggested->worst_surface, 0.9);
-  EXPECT_GE(s.suggested->coverage, 0.9);
+  EXPECT_GE(s.suggested->worst_surface, o.target);
+  EXPECT_GE(s.suggested->coverage, o.target);
 }

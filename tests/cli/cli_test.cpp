@@ -568,15 +568,16 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   for (const auto& c : report["checks"]) all_pass = all_pass && c["pass"].get<bool>();
   EXPECT_EQ(r.status, all_pass ? 0 : 1);
   EXPECT_EQ(report["inputs"]["part"]["builtin"], "helmet");
-  // The 12 mm tube misses the coverage target on the core; laid out again, a 10 × 1 tube reaches
-  // it on both halves, and run says so in one line.
-  EXPECT_LT(report["coverage"]["core"].get<double>(), 0.9);
-  ASSERT_TRUE(report.contains("tube_suggestion"));
-  EXPECT_EQ(report["tube_suggestion"]["suggested"]["od_mm"], 10.0);
-  EXPECT_GE(report["tube_suggestion"]["suggested"]["worst_surface_coverage"].get<double>(), 0.9);
-  EXPECT_GE(report["tube_suggestion"]["suggested"]["coverage"].get<double>(), 0.9);
-  EXPECT_NE(r.err.find("suggestion: a 10 × 1 mm tube (min_clr 30 mm) covers"), std::string::npos)
-      << r.err;
+  // The 12 mm tube reaches the coverage target on both halves, measured on the tubes as built
+  // (legs in, shortened ends out): the core's crown, which no rounded turn reaches, gets a
+  // pocket's pass of its own. No other tube is suggested.
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_GE(report["coverage"]["cavity"].get<double>(), 0.9);
+  EXPECT_GE(report["coverage"]["core"].get<double>(), 0.9);
+  EXPECT_FALSE(report.contains("tube_suggestion"));
+  int pockets = 0;
+  for (const auto& c : report["channels"]) pockets += c["pocket"].get<bool>();
+  EXPECT_GE(pockets, 1);
   EXPECT_EQ(report["design"]["depth_mm"], 12.7);
   EXPECT_EQ(report["design"]["depth_from"], "given");
   EXPECT_NEAR(report["design"]["delta_t_c"].get<double>(), 2.59, 0.005);
@@ -585,14 +586,9 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  // Every check passes but the core's coverage, which the bender's smallest radius (3 × OD) costs
-  // at its crown (docs/bending.md). The tubes — legs included — are within the freeform bender's
-  // limits (radius, straights, tolerance), and their legs keep clear of every tube and the part.
-  for (const auto& c : report["checks"]) {
-    if (c["name"] != "coverage") {
-      EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
-    }
-  }
+  // Every check passes: the tubes — legs included — are within the freeform bender's limits
+  // (radius, straights, tolerance), and their legs keep clear of every tube and the part.
+  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   // Room to stand off: half the bend radius by default, echoed; each channel says how far it used
   // it, and none comes nearer the part than l_m (check part_distance_mm, passing above).
   EXPECT_EQ(report["inputs"]["channel"]["max_standoff"], "auto");
@@ -1078,9 +1074,27 @@ TEST(Cli, ExitStatus3ForAnInternalFailure) {
   EXPECT_FALSE(fs::exists("/proc/spiralcool"));
 }
 
+TEST(Cli, ATubeThatMissesTheCoverageGetsTheLargestThatReachesItInOneLine) {
+  // A 15 mm tube (R 45) misses the target on both halves; laid out again, 12 × 1 reaches it.
+  const fs::path job = scratch() / "tube15.toml";
+  write_text(job, "[part]\nbuiltin = \"helmet\"\n[tube]\nod = 15\n");
+  const fs::path out = scratch() / "tube15";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.err;  // coverage fails
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_LT(report["coverage"]["core"].get<double>(), 0.9);
+  ASSERT_TRUE(report.contains("tube_suggestion"));
+  EXPECT_EQ(report["tube_suggestion"]["suggested"]["od_mm"], 12.0);
+  EXPECT_GE(report["tube_suggestion"]["suggested"]["worst_surface_coverage"].get<double>(), 0.9);
+  EXPECT_GE(report["tube_suggestion"]["suggested"]["coverage"].get<double>(), 0.9);
+  EXPECT_NE(r.err.find("suggestion: a 12 × 1 mm tube (min_clr 36 mm) covers"), std::string::npos)
+      << r.err;
+}
+
 TEST(Cli, SuggestTubeFalseLaysOutNoOtherTube) {
   const fs::path job = scratch() / "no_suggestion.toml";
-  write_text(job, "[part]\nbuiltin = \"helmet\"\n[output]\nsuggest_tube = false\n");
+  write_text(job,
+             "[part]\nbuiltin = \"helmet\"\n[tube]\nod = 15\n[output]\nsuggest_tube = false\n");
   const fs::path out = scratch() / "no_suggestion";
   const Outcome r = run("run --job " + job.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 1) << r.err;  // coverage still fails

@@ -131,6 +131,7 @@ TEST(PartPipeline, AChannelWhoseInnerEndTheFairingDroppedReportsTheAreaBeyondIts
   // now ends on is reported without a channel, not only what lay inside the turn it was laid to.
   PartPipelineOptions o = helmet_options();
   o.surface.spiral.bend_radius_mm = 36;
+  o.surface.fill_pockets = false;  // what lies beyond stays bare (no pocket's channel covers it)
   const PartDesign d = design_part(helmet(), o);
   int cut = 0;
   for (const WorkingSurface& s : d.surfaces)

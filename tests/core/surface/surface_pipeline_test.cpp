@@ -276,3 +276,49 @@ TEST(SurfacePipeline, ASquaresTurnsAreRoundedToTheBenderInsteadOfEndingAtTheFirs
   // Every point on the square (no standoff room: a surface alone).
   for (const Vec3& p : c.points) EXPECT_NEAR(p.z(), 0.0, 1e-9);
 }
+
+TEST(SurfacePipeline, TheMiddleALongPlatesSpiralCannotReachGetsAPocketsPassThePitchFromIt) {
+  // A 300 × 120 plate at W = 20 with a bender of radius 36: a turn needs a level 2 × 1.08 R wide,
+  // so the spiral runs out of turns about 40 in from the edges and leaves a middle some 220 × 80
+  // bare — wider than 2W. That pocket gets a channel of its own (a pass along its ridge), at least
+  // the separation limit from the spiral round it, and the coverage rises by what it covers.
+  const Mesh m =
+      make_grid_region(0, 0, 300, 120, [](double, double) { return true; }, {2.0, 0.2, 7});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.spiral.bend_radius_mm = 36.0;
+  o.fill_pockets = false;
+  const SurfaceDesign bare = design_surface(m, o);
+  o.fill_pockets = true;
+  const SurfaceDesign d = design_surface(m, o);
+  ASSERT_EQ(bare.channels.size(), 1u);
+  ASSERT_EQ(d.channels.size(), 2u);
+  // The region's own channel is the same either way.
+  EXPECT_EQ(d.channels[0].points, bare.channels[0].points);
+  EXPECT_FALSE(d.channels[0].pocket);
+  const ChannelAxis& p = d.channels[1];
+  EXPECT_TRUE(p.pocket);
+  EXPECT_EQ(p.region, d.channels[0].region);
+  ASSERT_EQ(d.outcomes.size(), 1u);
+  EXPECT_EQ(d.outcomes[0].pocket_channels, std::vector<std::string>{p.id});
+  // Along the plate's middle line, y = 60 (the pocket is lopsided where the spiral ends), well
+  // inside it.
+  EXPECT_GT(p.length_mm, 150.0);
+  for (const Vec3& q : p.points) {
+    EXPECT_NEAR(q.y(), 60.0, 15.0);
+    EXPECT_GT(q.x(), 30.0);
+    EXPECT_LT(q.x(), 270.0);
+  }
+  // At least the separation limit (W/2) from every point of the spiral, in fact about W.
+  double nearest = 1e9;
+  for (const Vec3& q : p.points)
+    for (const Vec3& s : d.channels[0].points) nearest = std::min(nearest, (q - s).norm());
+  EXPECT_GE(nearest, o.min_separation());
+  EXPECT_GE(nearest, 0.8 * 20.0);
+  EXPECT_GT(d.coverage.share(), bare.coverage.share() + 0.1);
+  // It adds no failed check: the pocket's channel passes its own.
+  int failed = 0, failed_bare = 0;
+  for (const Check& c : d.checks) failed += !c.pass;
+  for (const Check& c : bare.checks) failed_bare += !c.pass;
+  EXPECT_LE(failed, failed_bare);
+}
