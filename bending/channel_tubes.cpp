@@ -160,14 +160,21 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
   };
   // Two channels' ends can lie side by side (a pocket's pass beside the spiral round it), and
   // legs routed alone then run into each other: each channel whose leg clashes only with another
-  // one's legs is routed again, in channel order, with the others' legs as obstacles too.
+  // one's legs is routed again with the others' legs as obstacles too — the shortest first (a
+  // short tube is quick to fit again, and a long one often clears once it has moved), each only
+  // while it still clashes.
   {
-    const std::vector<ChannelRoute> routes = final_routes();
-    const std::vector<Check> first = leg_clashes(routes, ob);
-    for (size_t i = 0; i < out.size(); ++i) {
+    std::vector<size_t> order(out.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      return polyline_length(channels[a].axis) < polyline_length(channels[b].axis);
+    });
+    for (size_t i : order) {
+      if (alone[i][0] || alone[i][1]) continue;
       bool clashes_now = false;
-      for (const Check& k : first) clashes_now = clashes_now || k.channel == channels[i].id;
-      if (!clashes_now || alone[i][0] || alone[i][1]) continue;
+      for (const Check& k : leg_clashes(final_routes(), ob))
+        clashes_now = clashes_now || k.channel == channels[i].id;
+      if (!clashes_now) continue;
       LegObstacles with_legs = ob;
       for (size_t j = 0; j < out.size(); ++j) {
         if (j == i) continue;

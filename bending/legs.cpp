@@ -230,13 +230,15 @@ void clashes_of(const Leg& leg, size_t own, bool outlet, const LegObstacles& ob,
     if (report("channel " + names[cj], at, worst, tube_limit)) return;
   }
   if (on_part) {
+    // Only what comes nearer than the limit is reported: the query looks no farther.
+    const double limit = 0.5 * o.tube_od_mm + o.min_steel_mm;
     double worst = std::numeric_limits<double>::infinity();
     Vec3 at = Vec3::Zero();
     for (const Vec3& p : leg.points) {
-      const double d = on_part->closest(p).distance;
+      const double d = on_part->distance_below(p, limit);
       if (d < worst) worst = d, at = p;
     }
-    if (report("part", at, worst, 0.5 * o.tube_od_mm + o.min_steel_mm)) return;
+    if (report("part", at, worst, limit)) return;
   }
   for (const KeepOut& z : ob.zones) {
     double worst = std::numeric_limits<double>::infinity();

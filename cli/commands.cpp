@@ -583,8 +583,9 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   console.progress("legs, tubes and bending tables");
   const Tubes tubes =
       channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
-  measure_built_coverage(design, tubes, options);
   clock.lap("tubes");
+  measure_built_coverage(design, tubes, options);
+  clock.lap("built_coverage");
 
   const std::optional<TubeSuggestion> suggestion =
       tube_suggestion(job, part, design, options, console);

@@ -51,6 +51,22 @@ ClosestPointQuery::Hit ClosestPointQuery::closest(const Vec3& q) const {
   return best;
 }
 
+double ClosestPointQuery::distance_below(const Vec3& q, double limit) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Every point of a face lies within r_max of its centroid: a face nearer q than `limit` has
+  // its centroid within limit + r_max.
+  const double reach = limit + impl_->r_max;
+  if (!(limit > 0) || std::sqrt(nearest_squared(*impl_->tree, q)) > reach) return inf;
+  std::vector<std::pair<unsigned, double>> hits;
+  impl_->tree->radiusSearch(q.data(), reach * reach, hits, nanoflann::SearchParams(10, 0, false));
+  double best = inf;
+  for (const auto& h : hits) {
+    const auto& t = impl_->tri[h.first];
+    best = std::min(best, (closest_point_on_triangle(q, t[0], t[1], t[2]) - q).norm());
+  }
+  return best < limit ? best : inf;
+}
+
 std::vector<double> distance_to_mesh(const Mesh& mesh, const std::vector<Vec3>& queries) {
   const ClosestPointQuery query(mesh);
   std::vector<double> out;

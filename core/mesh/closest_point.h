@@ -25,6 +25,10 @@ class ClosestPointQuery {
   };
   /// The closest point of the mesh to q; of equally close faces, the lowest index.
   Hit closest(const Vec3& q) const;
+  /// The distance from q to the mesh where it is below `limit`, else +inf: only the faces that
+  /// can be that near are examined, so a point far off costs one nearest-centroid search (a
+  /// clearance check needs nothing more).
+  double distance_below(const Vec3& q, double limit) const;
 
  private:
   struct Impl;

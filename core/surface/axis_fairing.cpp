@@ -105,6 +105,10 @@ constexpr double kMaxFocalShare = 0.5;
 /// How far above the surface a smoothed point must lie before it is left there (mm): a chord
 /// across a valley stands that much off, a smooth surface's hollows do not.
 constexpr double kValleyChordFloorMm = 0.5;
+/// The lift is solved every this many measuring scales along the axis (coarse_lift_profile), as
+/// tightest_radius() samples it: four steps to the scale. At half a scale the programs average
+/// away a corner's bounds, and a turn round a box's walls came out cut.
+constexpr double kLiftStepScales = 0.25;
 /// The least share of the bender's curvature a point's lift is held to after corrections.
 constexpr double kMinAllowance = 0.5;
 
@@ -231,6 +235,47 @@ std::vector<double> lift_profile(const std::vector<Vec3>& b, const std::vector<V
   return h;
 }
 
+/// The lift solved on the curve resampled `coarsen` times coarser, then interpolated back: a lift
+/// that keeps the bend radius varies over R, not over the axis' own sampling, and the linear
+/// programs grow faster than their length. The room and the allowance are each interval's least.
+std::vector<double> coarse_lift_profile(const std::vector<Vec3>& b, const std::vector<Vec3>& n,
+                                        double step, size_t k, double radius,
+                                        const std::vector<double>& room,
+                                        const std::vector<double>& previous,
+                                        const std::vector<double>& allowance, size_t coarsen) {
+  const size_t m = b.size();
+  if (coarsen <= 1 || m < 4 * coarsen)
+    return lift_profile(b, n, step, k, radius, room, previous, allowance);
+  const size_t mc = (m - 1 + coarsen - 1) / coarsen + 1;
+  const double span = static_cast<double>(m - 1) / static_cast<double>(mc - 1);  // fine steps
+  std::vector<Vec3> bc(mc), nc(mc);
+  std::vector<double> room_c(mc), previous_c(mc), allowance_c(mc);
+  for (size_t j = 0; j < mc; ++j) {
+    const double t = span * static_cast<double>(j);
+    const size_t i0 = std::min(m - 2, static_cast<size_t>(t));
+    const double f = t - static_cast<double>(i0);
+    bc[j] = (1 - f) * b[i0] + f * b[i0 + 1];
+    const Vec3 nn = (1 - f) * n[i0] + f * n[i0 + 1];
+    nc[j] = nn.norm() > 0 ? Vec3(nn.normalized()) : nn;
+    previous_c[j] = (1 - f) * previous[i0] + f * previous[i0 + 1];
+    const size_t lo = static_cast<size_t>(std::max(0.0, std::floor(t - 0.5 * span)));
+    const size_t hi = std::min(m - 1, static_cast<size_t>(std::ceil(t + 0.5 * span)));
+    room_c[j] = *std::min_element(room.begin() + lo, room.begin() + hi + 1);
+    allowance_c[j] = *std::min_element(allowance.begin() + lo, allowance.begin() + hi + 1);
+  }
+  const size_t kc = std::max<size_t>(1, static_cast<size_t>(std::lround(k / span)));
+  const std::vector<double> hc =
+      lift_profile(bc, nc, step * span, kc, radius, room_c, previous_c, allowance_c);
+  std::vector<double> h(m);
+  for (size_t i = 0; i < m; ++i) {
+    const double t = static_cast<double>(i) / span;
+    const size_t j0 = std::min(mc - 2, static_cast<size_t>(t));
+    const double f = t - static_cast<double>(j0);
+    h[i] = std::clamp((1 - f) * hc[j0] + f * hc[j0 + 1], 0.0, std::max(0.0, room[i]));
+  }
+  return h;
+}
+
 }  // namespace
 
 double tightest_radius(const std::vector<Vec3>& axis, double scale_mm) {
@@ -312,7 +357,8 @@ FairingResult fair_axis(const Mesh& mesh, const std::vector<double>& bdm,
   auto lift = [&]() {
     std::vector<double> room(n);
     for (size_t i = 0; i < n; ++i) room[i] = o.standoff.max_mm - above[i];
-    standoff = lift_profile(base, up, h, k, target, room, standoff, allowance);
+    standoff = coarse_lift_profile(base, up, h, k, target, room, standoff, allowance,
+                                   scale_steps(kLiftStepScales * o.scale_mm, h));
     for (size_t i = 0; i < n; ++i) p[i] = base[i] + standoff[i] * up[i];
     r = radii_along(p, h, k);  // lifted points lie farther apart than on the surface
     // The developed model is first order: where the lifted curve still measures tighter than

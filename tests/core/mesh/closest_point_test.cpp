@@ -137,3 +137,27 @@ TEST(ClosestPoint, PointsOffsetAlongAHemispheresNormalAreTheOffsetAway) {
     }
   }
 }
+
+TEST(ClosestPoint, DistanceBelowALimitIsExactBelowItAndInfiniteAbove) {
+  // Against brute force on a hemisphere: below the limit the exact distance, at or above it +inf.
+  const Mesh mesh = make_hemisphere(50.0, {3.0, 0.3, 5});
+  const ClosestPointQuery query(mesh);
+  std::mt19937_64 rng(11);
+  int below = 0, above = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 q(uniform(rng, -80, 80), uniform(rng, -80, 80), uniform(rng, -30, 80));
+    const double exact = brute_closest(mesh, q).distance;
+    for (double limit : {2.0, 9.0, 30.0}) {
+      const double d = query.distance_below(q, limit);
+      if (exact < limit) {
+        EXPECT_EQ(d, exact) << q.transpose() << " limit " << limit;
+        ++below;
+      } else {
+        EXPECT_TRUE(std::isinf(d)) << q.transpose() << " limit " << limit;
+        ++above;
+      }
+    }
+  }
+  EXPECT_GT(below, 50);  // both cases are exercised
+  EXPECT_GT(above, 50);
+}
