@@ -79,6 +79,10 @@ BoundaryDistanceResult boundary_distance(const Mesh& mesh, const BoundaryDistanc
   if (mask && mask->size() != mesh.n_faces())
     throw InputError("boundary_distance: face mask has " + std::to_string(mask->size()) +
                      " entries, the mesh " + std::to_string(mesh.n_faces()) + " faces");
+  const std::vector<char>* sources = options.source_vertex;
+  if (sources && sources->size() != mesh.n_vertices())
+    throw InputError("boundary_distance: source flags for " + std::to_string(sources->size()) +
+                     " vertices, the mesh has " + std::to_string(mesh.n_vertices()));
 
   // Flattened connectivity: the hot loop reads only these arrays.
   // For half-edge h: its face inside the (masked) surface or -1, the edges of next(h) and prev(h),
@@ -152,6 +156,7 @@ BoundaryDistanceResult boundary_distance(const Mesh& mesh, const BoundaryDistanc
     if (in0 == in1) continue;
     result.has_boundary = true;
     const int ids[2] = {edge_v0[e], edge_v1[e]};
+    if (sources && !((*sources)[ids[0]] && (*sources)[ids[1]])) continue;
     for (int v : ids)
       if (dist[v] != 0.0) {
         dist[v] = 0.0;

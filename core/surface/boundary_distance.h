@@ -16,6 +16,9 @@ struct BoundaryDistanceOptions {
   /// Optional face subset (one flag per face, non-zero = inside). The boundary is then the boundary
   /// of the subset: edges with exactly one face inside. Vertices outside the subset get +inf.
   const std::vector<char>* face_mask = nullptr;
+  /// Optional vertex flags (one per vertex): only boundary edges whose two ends are flagged are
+  /// sources, so the map measures the distance to part of the boundary (one loop of several).
+  const std::vector<char>* source_vertex = nullptr;
 };
 
 struct BoundaryDistanceResult {

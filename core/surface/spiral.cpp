@@ -364,7 +364,11 @@ std::vector<ContourLevel> spiral_levels(const Mesh& mesh, const std::vector<doub
       const double height = o.min_island_height();
       const int real = superlevel_pieces(mesh, bdm, level.value, o.face_mask)
                            .count_at_least(level.value, height);
-      if (real > 1 && o.end_at_branch) break;
+      if (real > 1 && (o.end_at_branch || o.end_at_open_level)) {
+        bool open = false;
+        for (const ContourLoop& l : level.loops) open = open || !l.closed;
+        if (o.end_at_branch || open) break;
+      }
       if (real > 1)
         throw DesignError("the contour at boundary distance " + short_number(level.value) +
                           " mm (level " + std::to_string(i) + ") has " + std::to_string(real) +
@@ -376,6 +380,7 @@ std::vector<ContourLevel> spiral_levels(const Mesh& mesh, const std::vector<doub
       level.loops.clear();
       level.loops.push_back(std::move(keep));
     }
+    if (!level.loops[0].closed && o.end_at_open_level) break;
     if (!level.loops[0].closed)
       throw DesignError("the contour at boundary distance " + short_number(level.value) +
                         " mm reaches the boundary; the boundary-distance field is not a BDM");

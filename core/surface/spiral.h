@@ -46,6 +46,10 @@ struct SpiralOptions {
   /// At a level with more than one real loop the spiral ends on the level before it, instead of
   /// refusing the surface (a field other than the BDM may branch where the BDM does not).
   bool end_at_branch = false;
+  /// At a level that reaches the boundary (a field measured from part of it, such as the distance
+  /// to a region's outside across a hole) the spiral ends on the level before it, instead of
+  /// refusing the field.
+  bool end_at_open_level = false;
   /// The margin as used: margin_mm, or W / 2.
   double margin() const { return margin_mm.value_or(0.5 * pitch_mm); }
   /// The island height as used: min_island_height_mm, or W / 4.

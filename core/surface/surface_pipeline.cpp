@@ -57,6 +57,9 @@ constexpr double kMissedTarget = 0.05;
 /// A disqualified candidate (failed drag, crossing, crowded turns) scores this much lower: more
 /// than the whole range of the qualified ones' margins (−1.1 … 1).
 constexpr double kDisqualified = 2.2;
+/// Of a region's holes, at most this many (those nearest its outside) are taken as part of the
+/// outside by the spiral round the holes.
+constexpr size_t kRoundHolesMerged = 2;
 /// A bare pocket's faces are at least this many pitches from the channel round it.
 constexpr double kPocketMinClearancePitches = 0.5;
 /// The winding field's plateau round the peak, where θ is left undefined.
@@ -103,8 +106,15 @@ void measure_standoff(ChannelAxis& a) {
 /// — and measured alike: spacing, crossings, turn gap and the region's coverage.
 class RegionCandidates {
  public:
-  RegionCandidates(const Region& region, const SurfacePipelineOptions& o)
-      : region_(region), o_(o), W_(o.spiral.pitch_mm) {
+  /// `surface`: the mesh whose faces region.faces lists (the working surface, or a pocket).
+  /// `round_holes`: also lay the spirals round the region's holes (add_round_holes).
+  RegionCandidates(const Region& region, const SurfacePipelineOptions& o, const Mesh& surface,
+                   bool round_holes)
+      : region_(region),
+        o_(o),
+        surface_(surface),
+        round_holes_(round_holes),
+        W_(o.spiral.pitch_mm) {
     ranking_.radius_mm = o.coverage_radius * W_;
     ranking_.min_boundary_mm = 0.5 * W_;
     ranking_.resolution_mm = W_ / kRankingSamplesPerPitch;
@@ -121,6 +131,17 @@ class RegionCandidates {
     const double margin = std::min(spacing, cover) -
                           kMissedTarget * ((spacing < 0 ? 1.0 : 0.0) + (cover < 0 ? 1.0 : 0.0));
     return margin - (disqualified(a) ? kDisqualified : 0.0);
+  }
+
+  /// The score of `a` with its coverage taken together with its pockets' channels: their
+  /// spacing and separation pass by construction (pocket_channels).
+  double score_with(const ChannelAxis& a, const std::vector<ChannelAxis>& pockets) const {
+    if (pockets.empty()) return score(a);
+    std::vector<std::vector<Vec3>> axes = {a.points};
+    for (const ChannelAxis& p : pockets) axes.push_back(p.points);
+    ChannelAxis both = a;
+    both.coverage_share = coverage(region_.mesh.mesh, region_.bdm, axes, ranking_).share();
+    return score(both);
   }
 
   /// A failed drag or trace, an axis crossing itself, or turns closer than the separation limit
@@ -187,6 +208,7 @@ class RegionCandidates {
         std::optional<ChannelAxis> rounded = rounded_candidate();
         if (rounded) pending.emplace_back(std::move(*rounded), "drag, rounded levels");
       }
+      if (round_holes_ && region_.holes_cut > 0) add_round_holes(pending);
       flush(pending, found);
     }
     // A region where §3's spiral finds no room (no contour loop longer than 2·W) is too small
@@ -301,8 +323,99 @@ class RegionCandidates {
     return a;
   }
 
+  /// §3's spiral round the region's holes rather than through the cuts that open them: laid on
+  /// the distance to the region's outside alone, whose levels close round a hole as long as they
+  /// pass it, it ends on the last level that does, and where it first comes within the margin of
+  /// a hole (a pin's cut, a through hole). Uncut, no turn doubles back along a cut; the ground
+  /// round the hole it leaves is the pockets' (bare_pockets.h). A hole near the outside would end
+  /// it after a turn, so it is also laid with the holes nearest the outside taken as part of it
+  /// (bays the turns wind round), up to kRoundHolesMerged of them; each also on the levels
+  /// rounded to the bender.
+  void add_round_holes(std::vector<std::pair<ChannelAxis, const char*>>& pending) const {
+    const Submesh whole = extract_submesh(surface_, region_.faces);
+    const Mesh& mesh = whole.mesh;
+    const BoundaryLoops loops = boundary_loops(mesh);
+    const int outside = loops.longest();
+    if (loops.vertices.size() < 2 || outside < 0) return;
+    BoundaryDistanceOptions bo;
+    bo.refine = o_.refine;
+    auto distance_from = [&](const std::vector<int>& sources) {
+      std::vector<char> flag(mesh.n_vertices(), 0);
+      for (int l : sources)
+        for (int v : loops.vertices[l]) flag[v] = 1;
+      bo.source_vertex = &flag;
+      return boundary_distance(mesh, bo).distance;
+    };
+    // The holes, nearest the outside first (ties: loop order).
+    const std::vector<double> from_outside = distance_from({outside});
+    std::vector<std::pair<double, int>> holes;
+    for (size_t l = 0; l < loops.vertices.size(); ++l) {
+      if (static_cast<int>(l) == outside) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int v : loops.vertices[l]) nearest = std::min(nearest, from_outside[v]);
+      holes.emplace_back(nearest, static_cast<int>(l));
+    }
+    std::stable_sort(holes.begin(), holes.end());
+    SpiralOptions so = o_.spiral;
+    so.end_at_branch = true;
+    so.end_at_open_level = true;
+    so.finish_at_peak = false;  // no peak: a hole is there
+    const double margin = so.margin();
+    const size_t most = std::min<size_t>(kRoundHolesMerged, holes.size() - 1);
+    for (size_t merged = 0; merged <= most; ++merged) {
+      std::vector<int> outer = {outside}, inner;
+      for (size_t h = 0; h < holes.size(); ++h)
+        (h < merged ? outer : inner).push_back(holes[h].second);
+      const std::vector<double> field = merged == 0 ? from_outside : distance_from(outer);
+      const std::vector<double> from_holes = distance_from(inner);
+      auto lay = [&](const std::vector<double>& levels, bool rounded) {
+        SpiralOptions lo = so;
+        if (rounded) lo.bend_radius_mm = 0;  // the levels are bendable; the fairing does the rest
+        SpiralResult s;
+        try {
+          s = spiral(mesh, levels, lo);
+        } catch (const DesignError&) {
+          return;  // a field this one cannot lay: not a candidate
+        }
+        // Up to the first point within the margin of a hole left inside.
+        size_t keep = 0;
+        while (keep < s.points.size() &&
+               interpolate(mesh, from_holes, mesh.face_handle(s.points[keep].face),
+                           s.points[keep].barycentric) >= margin)
+          ++keep;
+        if (keep < 2) return;
+        ChannelAxis a;
+        for (size_t i = 0; i < keep; ++i) {
+          a.points.push_back(s.points[i].position);
+          // Measured on the region's own map, as every other candidate is: its faces are this
+          // mesh's, in the same order.
+          a.bdm.push_back(interpolate(region_.mesh.mesh, region_.bdm,
+                                      region_.mesh.mesh.face_handle(s.points[i].face),
+                                      s.points[i].barycentric));
+        }
+        a.length_mm = polyline_length(a.points);
+        for (int t : s.turn_start) a.turns += static_cast<size_t>(t) < keep;
+        a.end = keep < s.points.size() ? SpiralEnd::kInnermostContour : s.end;
+        a.end_value_mm = a.bdm.back();
+        a.area_inside_mm2 = area_above(region_.mesh.mesh, region_.bdm, a.end_value_mm);
+        a.drag_failures = s.drag_failures;
+        if (a.turns > 0 && a.length_mm > kMinWindingLengthPitches * W_)
+          pending.emplace_back(std::move(a), rounded ? "drag, rounded levels, round the holes"
+                                                     : "drag, round the holes");
+      };
+      lay(field, false);
+      if (o_.spiral.bend_radius_mm > 0) {
+        RoundedLevelsOptions ro;
+        ro.radius_mm = FairingOptions().margin * o_.spiral.bend_radius_mm;
+        lay(rounded_levels(mesh, field, ro).field, true);
+      }
+    }
+  }
+
   const Region& region_;
   const SurfacePipelineOptions& o_;
+  const Mesh& surface_;
+  bool round_holes_;
   SpiralEnd spiral_end_ = SpiralEnd::kNoContour;  // how §3's spiral ended
   double W_;
   CoverageOptions ranking_;
@@ -372,7 +485,10 @@ std::vector<ChannelAxis> pocket_channels(const Region& region, const ChannelAxis
     const DecompositionResult dec = decompose(pocket, decomposition_options(o));
     for (const Region& r : dec.regions) {
       if (!r.omega_simple) continue;
-      RegionCandidates candidates(r, o);
+      // A pocket's holes are the parent's own ground round its holes, where the parent's turns
+      // already run: a pocket's spiral through its cuts covers more of it, as built, than one
+      // that ends where a hole comes near (the filleted box's cavity, 0.67 against 0.60).
+      RegionCandidates candidates(r, o, pocket, false);
       const std::vector<ChannelAxis> found = candidates.lay();
       const ChannelAxis* best = nullptr;
       for (const ChannelAxis& a : found)
@@ -401,7 +517,7 @@ void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptio
     std::vector<ChannelAxis> found;
     std::optional<RegionCandidates> candidates;
     if (region.omega_simple) {
-      candidates.emplace(region, o);
+      candidates.emplace(region, o, mesh, o.round_holes);
       found = candidates->lay();
     }
     if (found.empty()) {
@@ -410,18 +526,47 @@ void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptio
       d.outcomes.push_back(out);
       continue;
     }
-    ChannelAxis c = found[0];
-    for (const auto& a : found)
-      if (candidates->score(a) > candidates->score(c)) c = a;
+    // In a region with holes, the best spiral round the holes and the best other candidate compete
+    // with the channels their bare pockets get, on what they cover together: the spiral round
+    // the holes ends where a hole comes near and leaves the ground round it bare, where a spiral
+    // through the cuts covers it itself. (Ranking every candidate so did worse as built: pocket
+    // channels that the tubes then shorten.)
+    std::vector<size_t> order;
+    for (int family = 0; family < 2; ++family) {
+      size_t best = found.size();
+      for (size_t i = 0; i < found.size(); ++i) {
+        const bool round = found[i].linking.find("round the holes") != std::string::npos;
+        if (round != (family == 1)) continue;
+        if (best == found.size() || candidates->score(found[i]) > candidates->score(found[best]))
+          best = i;
+      }
+      if (best < found.size()) order.push_back(best);
+    }
+    if (!o.fill_pockets || order.size() < 2) {
+      size_t best = order[0];
+      for (size_t i : order)
+        if (candidates->score(found[i]) > candidates->score(found[best])) best = i;
+      order = {best};
+    }
+    std::vector<std::vector<ChannelAxis>> pocket_sets(order.size());
+    std::vector<double> pocket_areas(order.size(), 0.0), scores(order.size());
+    tbb::parallel_for(size_t(0), order.size(), [&](size_t k) {
+      const ChannelAxis& a = found[order[k]];
+      if (o.fill_pockets) pocket_sets[k] = pocket_channels(region, a, o, pocket_areas[k]);
+      scores[k] = candidates->score_with(a, pocket_sets[k]);
+    });
+    size_t best = 0;
+    for (size_t k = 1; k < order.size(); ++k)
+      if (scores[k] > scores[best]) best = k;
+    ChannelAxis c = found[order[best]];
+    std::vector<ChannelAxis> pockets = std::move(pocket_sets[best]);
+    const double pocket_area = pocket_areas[best];
     c.id = std::to_string(d.channels.size() + 1);
     c.region = region.id;
     out.channel = c.id;
     out.status = "channel";
     out.uncovered_area_mm2 = c.area_inside_mm2;
     for (int f : region.faces) d.face_region[f] = region.id;
-    std::vector<ChannelAxis> pockets;
-    double pocket_area = 0;
-    if (o.fill_pockets) pockets = pocket_channels(region, c, o, pocket_area);
     d.channels.push_back(std::move(c));
     if (!pockets.empty())
       out.uncovered_area_mm2 = std::max(0.0, out.uncovered_area_mm2 - pocket_area);

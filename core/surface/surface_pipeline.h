@@ -59,6 +59,10 @@ struct SurfacePipelineOptions {
   /// Lay channels in the bare pockets a region's channel leaves (bare_pockets.h), each the pitch
   /// from it.
   bool fill_pockets = true;
+  /// Also lay a holed region's spiral round its holes, on the distance to its outside, ended
+  /// where it first comes within the margin of a hole (docs/bare-pockets.md), beside the spirals
+  /// through the cuts that open the holes.
+  bool round_holes = true;
   /// The separation limit as used: min_separation_mm, or W / 2.
   double min_separation() const { return min_separation_mm.value_or(0.5 * spiral.pitch_mm); }
 };

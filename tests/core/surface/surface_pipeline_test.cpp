@@ -322,3 +322,36 @@ TEST(SurfacePipeline, TheMiddleALongPlatesSpiralCannotReachGetsAPocketsPassThePi
   for (const Check& c : bare.checks) failed_bare += !c.pass;
   EXPECT_LE(failed, failed_bare);
 }
+
+TEST(SurfacePipeline, ASpiralWindsRoundAPinsHoleInsteadOfDoublingBackAlongItsCut) {
+  // A disk of radius 100 at W = 20, bender radius 36, with one 6 mm hole (a pin's cut) 25 mm off
+  // its centre. Cut open, the hole's cut turns the spiral back along it; laid on the distance to
+  // the outside alone, the turns pass round the hole, and the spiral ends where it first comes
+  // within the margin of it.
+  const double cx = 125.0, cy = 100.0, r = 6.0;
+  const Mesh m = make_grid_region(0, 0, 200, 200,
+                                  [&](double x, double y) {
+                                    return std::hypot(x - 100, y - 100) < 100 &&
+                                           std::hypot(x - cx, y - cy) > r;
+                                  },
+                                  {2.0, 0.2, 13});
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.spiral.bend_radius_mm = 36.0;
+  o.round_holes = false;
+  const SurfaceDesign cut = design_surface(m, o);
+  o.round_holes = true;
+  const SurfaceDesign d = design_surface(m, o);
+  ASSERT_EQ(d.decomposition.holes_cut, 1);
+  ASSERT_GE(d.channels.size(), 1u);
+  const ChannelAxis& c = d.channels[0];
+  EXPECT_EQ(c.linking, "drag, round the holes");
+  EXPECT_GE(c.turns, 2u);
+  EXPECT_GE(c.turn_separation_mm, 0.9 * 20.0);
+  EXPECT_GE(c.tightest_radius_mm, 36.0);
+  // No point nearer the hole than the margin (W/2 from its edge).
+  for (const Vec3& p : c.points)
+    EXPECT_GE(std::hypot(p.x() - cx, p.y() - cy), r + o.spiral.margin() - 0.5);
+  EXPECT_GT(d.coverage.share(), cut.coverage.share() + 0.05);
+  EXPECT_GT(d.coverage.share(), 0.75);
+}
