@@ -24,12 +24,14 @@
 #include "core/samples/shapes.h"
 #include "core/surface/surface_pipeline.h"
 #include "export/bend_report.h"
+#include "export/export_error.h"
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
 #include "export/surface_map.h"
 #include "export/tables.h"
 #include "step/step_part.h"
+#include "step/tube_step.h"
 
 namespace fs = std::filesystem;
 
@@ -512,10 +514,75 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   return s;
 }
 
+/// The tubes as CAD (step/tube_step.h): tubes.step, bores.step, axes.step and axes.igs, one tube
+/// per channel (`ids`, `designs` and `axes` side by side). A channel whose solid could not be
+/// built is left out of the solids with a warning, and its tube gets a failed `step_solid` check
+/// (the solid's volume against π(r_o² − r_i²) × its centre line).
+StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
+                                    const std::string& source, const std::vector<std::string>& ids,
+                                    const std::vector<TubeDesign*>& designs,
+                                    const std::vector<const std::vector<Vec3>*>& axes,
+                                    const Console& console) {
+  const TubeOptions to = tube_options(job);
+  std::vector<StepTube> in;
+  for (size_t i = 0; i < designs.size(); ++i) {
+    StepTube t;
+    t.name = ids[i];
+    t.path = designs[i]->fit.path;
+    t.axis = *axes[i];
+    t.od_mm = to.od_mm;
+    t.wall_mm = to.wall_mm;
+    in.push_back(std::move(t));
+  }
+  StepExportOptions so;
+  so.system = std::string("SpiralCool ") + SPIRALCOOL_VERSION;
+  so.part = std::filesystem::path(source).filename().string();
+  const StepFiles files{out.file("tubes.step"), out.file("bores.step"), out.file("axes.step"),
+                        out.file("axes.igs")};
+  StepExportResult r;
+  try {
+    r = write_step_files(in, files, so);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw ExportError(e.what());
+  }
+  for (const std::string& w : r.warnings) console.warning(w);
+  for (size_t i = 0; i < r.tubes.size(); ++i) {
+    const StepShape& s = r.tubes[i];
+    const double error = s.written ? std::abs(s.volume_mm3 / s.exact_volume_mm3 - 1.0) : 1.0;
+    designs[i]->checks.push_back(Check::at_most("step_solid", error, 0.005).on(s.name));
+  }
+  return r;
+}
+
+/// report.json's `step`: the files written and, per channel, its solids' volumes.
+nlohmann::json step_json(const StepExportResult& r) {
+  nlohmann::json j;
+  j["files"] = nlohmann::json::array();
+  if (r.tubes_written) j["files"].insert(j["files"].end(), {"tubes.step", "bores.step"});
+  if (r.axes_written) j["files"].insert(j["files"].end(), {"axes.step", "axes.igs"});
+  j["channels"] = nlohmann::json::array();
+  for (size_t i = 0; i < r.tubes.size(); ++i) {
+    const StepShape &t = r.tubes[i], &b = r.bores[i];
+    nlohmann::json c = {{"channel", t.name},
+                        {"written", t.written && b.written},
+                        {"centre_line_mm", t.centre_line_mm},
+                        {"tube_volume_mm3", t.volume_mm3},
+                        {"tube_exact_volume_mm3", t.exact_volume_mm3},
+                        {"bore_volume_mm3", b.volume_mm3},
+                        {"bore_exact_volume_mm3", b.exact_volume_mm3}};
+    if (!t.problem.empty()) c["problem"] = t.problem;
+    j["channels"].push_back(c);
+  }
+  return j;
+}
+
 /// Everything `run` writes: tube tables, working surfaces, axes, regions, the maps and the report.
 void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart& part,
                    const PartDesign& d, const Tubes& tubes,
-                   const std::optional<TubeSuggestion>& suggestion, Stopwatch& clock) {
+                   const std::optional<TubeSuggestion>& suggestion,
+                   const std::optional<StepExportResult>& step, Stopwatch& clock) {
   for (size_t i = 0; i < tubes.designs.size(); ++i)
     write_tube_tables(out, d.channels[i].id, tubes.designs[i]);
   std::vector<PlySurface> ply;
@@ -544,6 +611,7 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
   nlohmann::json report = part_report(job.echo, part.source, part.mesh, d, tubes.designs,
                                       tube_options(job), tubes.routes, clock.ms());
   if (suggestion) report["tube_suggestion"] = tube_suggestion_json(*suggestion);
+  if (step) report["step"] = step_json(*step);
   write_file(out.file("report.json"), report.dump(2) + "\n");
 }
 
@@ -581,7 +649,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.skip();  // the part pipeline times its own stages
 
   console.progress("legs, tubes and bending tables");
-  const Tubes tubes =
+  Tubes tubes =
       channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
   clock.lap("tubes");
   measure_built_coverage(design, tubes, options);
@@ -591,7 +659,22 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
       tube_suggestion(job, part, design, options, console);
   clock.lap("tube_suggestion");
 
-  write_outputs(out, job, part, design, tubes, suggestion, clock);
+  std::optional<StepExportResult> step;
+  if (job.step) {
+    console.progress("STEP tubes, bores and axes");
+    std::vector<std::string> ids;
+    std::vector<TubeDesign*> designs;
+    std::vector<const std::vector<Vec3>*> axes;
+    for (size_t i = 0; i < tubes.designs.size(); ++i) {
+      ids.push_back(design.channels[i].id);
+      designs.push_back(&tubes.designs[i]);
+      axes.push_back(&design.channels[i].points);
+    }
+    step = write_step_outputs(out, job, part.source, ids, designs, axes, console);
+    clock.lap("step");
+  }
+
+  write_outputs(out, job, part, design, tubes, suggestion, step, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
   return failed_checks(console, design, tubes);
@@ -679,7 +762,22 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     }
     write_tube_tables(out, id, bent.back().tube);
   }
-  write_file(out.file("report.json"), bend_report(f.axes, job.echo, bent, o).dump(2) + "\n");
+  std::optional<StepExportResult> step;
+  if (job.step) {
+    console.progress("STEP tubes, bores and axes");
+    std::vector<std::string> ids;
+    std::vector<TubeDesign*> designs;
+    std::vector<const std::vector<Vec3>*> axis_points;
+    for (size_t i = 0; i < bent.size(); ++i) {
+      ids.push_back(bent[i].id);
+      designs.push_back(&bent[i].tube);
+      axis_points.push_back(&axes[i].second);
+    }
+    step = write_step_outputs(out, job, f.axes, ids, designs, axis_points, console);
+  }
+  nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
+  if (step) report["step"] = step_json(*step);
+  write_file(out.file("report.json"), report.dump(2) + "\n");
   out.commit();
   console.progress("wrote " + f.out);
   bool pass = true;

@@ -4,10 +4,13 @@
 add_library(spiralcool_step STATIC
   step_part.h
   step_part.cpp
+  tube_step.h
+  tube_step.cpp
 )
 target_include_directories(spiralcool_step PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_step PUBLIC spiralcool_core
-  PRIVATE TKSTEP TKXSBase TKMesh TKTopAlgo TKBRep TKG3d TKMath TKernel)
+target_link_libraries(spiralcool_step PUBLIC spiralcool_core spiralcool_bending
+  PRIVATE TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBO TKOffset TKShHealing
+          TKGeomAlgo TKGeomBase TKMesh TKTopAlgo TKBRep TKG3d TKG2d TKMath TKernel)
 # OpenCASCADE's targets carry no include directory (shared/design/occt-notes.md); SYSTEM keeps its
 # headers' warnings out of ours.
 target_include_directories(spiralcool_step SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

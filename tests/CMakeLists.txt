@@ -65,14 +65,14 @@ gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 # The STEP fixtures are written with OpenCASCADE itself (tests/step/step_fixtures.h).
 set(SPIRALCOOL_TEST_OCCT TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
 
-add_executable(step_tests step/step_part_test.cpp)
+add_executable(step_tests step/step_part_test.cpp step/tube_step_test.cpp)
 target_link_libraries(step_tests PRIVATE spiralcool_step GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
 target_include_directories(step_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(step_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(step_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
+target_link_libraries(cli_tests PRIVATE spiralcool_step spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
   GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
 target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")

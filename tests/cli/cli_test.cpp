@@ -15,6 +15,7 @@
 
 #include "bending/tube_path.h"
 #include "core/samples/shapes.h"
+#include "step/tube_step.h"
 #include "tests/step/step_fixtures.h"
 
 namespace fs = std::filesystem;
@@ -656,6 +657,38 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     EXPECT_LT(rigid_residual(points, path_from_lra(table).points), 1e-6) << id;
     EXPECT_TRUE(c["tube"].contains("cut_length_mm")) << id;
   }
+  // The tubes as CAD, read back: one valid solid per channel in tubes.step and bores.step, named
+  // after it, of volume π(r_o² − r_i²) × cut length (π r_o² × it for the bore); its axis and
+  // centre line in axes.step and axes.igs.
+  const double kPi = 3.14159265358979323846, ro = 6, ri = 5;
+  for (const char* file : {"tubes.step", "bores.step"}) {
+    const std::vector<StepShapeRead> solids = read_step_shapes(out / file);
+    ASSERT_EQ(solids.size(), report["channels"].size()) << file;
+    for (size_t i = 0; i < solids.size(); ++i) {
+      const auto& c = report["channels"][i];
+      EXPECT_EQ(solids[i].name, c["id"].get<std::string>()) << file;
+      EXPECT_EQ(solids[i].solids, 1) << file << " " << c["id"];
+      EXPECT_TRUE(solids[i].valid) << file << " " << c["id"];
+      const double L = c["tube"]["cut_length_mm"].get<double>();
+      const double exact =
+          std::string(file) == "tubes.step" ? kPi * (ro * ro - ri * ri) * L : kPi * ro * ro * L;
+      EXPECT_NEAR(solids[i].volume_mm3, exact, 0.005 * exact) << file << " " << c["id"];
+    }
+  }
+  for (const char* file : {"axes.step", "axes.igs"}) {
+    const std::vector<StepShapeRead> curves = read_step_shapes(out / file);
+    EXPECT_EQ(curves.size(), 2 * report["channels"].size()) << file;
+    for (const auto& c : report["channels"]) {
+      const std::string id = c["id"];
+      bool centre = false, axis = false;
+      for (const StepShapeRead& s : curves) {
+        centre = centre || s.name == id + " centre line";
+        axis = axis || s.name == id + " axis";
+      }
+      EXPECT_TRUE(centre && axis) << file << " " << id;
+    }
+  }
+  EXPECT_EQ(report["step"]["files"].size(), 4u);
   const std::string axes = slurp(out / "axes.csv");
   EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
   EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);
@@ -945,6 +978,14 @@ TEST(Cli, BendFitsAHelixAndRefusesBadAxes) {
   EXPECT_GE(tube["min_clr_mm"].get<double>(), 36.0);
   EXPECT_LE(tube["max_deviation_mm"].get<double>(), 0.5);
   EXPECT_TRUE(fs::exists(out / "tube_h_lra.csv"));
+  // Its tube as a solid: the fit's bends come back to back (straights of zero length within
+  // rounding), and the swept centre line still joins into one valid solid of the exact volume.
+  const std::vector<StepShapeRead> solids = read_step_shapes(out / "tubes.step");
+  ASSERT_EQ(solids.size(), 1u);
+  EXPECT_EQ(solids[0].name, "h");
+  EXPECT_TRUE(solids[0].valid);
+  const double L = tube["cut_length_mm"].get<double>();
+  EXPECT_NEAR(solids[0].volume_mm3, 3.14159265358979 * (36 - 25) * L, 0.005 * 11 * 3.1416 * L);
   // On a rotary-draw bender with one 3 × OD die the same helix cannot be held within 0.5 mm by
   // straights of the clamp's 36 mm: exit 1, the limit named on stderr, each short straight in the
   // report with its place, and the freeform process among the alternatives.
@@ -1034,7 +1075,8 @@ TEST(Cli, ExitStatus1ComesWithACompleteOutputDirectory) {
   std::set<std::string> files;
   for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
   EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "report.json", "tube_h_lra.csv",
-                                          "tube_h_machine.csv", "tube_h_xyz.csv"}));
+                                          "tube_h_machine.csv", "tube_h_xyz.csv", "tubes.step",
+                                          "bores.step", "axes.step", "axes.igs"}));
   EXPECT_EQ(slurp(out / "tube_h_xyz.csv").rfind("point,x,y,z,clr\n", 0), 0u);
   EXPECT_EQ(slurp(out / "tube_h_lra.csv").rfind("bend,l,r,a,clr\n", 0), 0u);
   EXPECT_EQ(slurp(out / "tube_h_machine.csv").rfind("bend,y,b,c,clr\n", 0), 0u);
@@ -1102,4 +1144,20 @@ TEST(Cli, SuggestTubeFalseLaysOutNoOtherTube) {
   EXPECT_FALSE(report.contains("tube_suggestion"));
   EXPECT_EQ(r.err.find("suggestion:"), std::string::npos) << r.err;
   EXPECT_EQ(report["inputs"]["output"]["suggest_tube"], false);
+  // STEP is on by default: written, with a step_solid check per tube.
+  EXPECT_TRUE(fs::exists(out / "tubes.step"));
+}
+
+TEST(Cli, StepFalseWritesNoCadFiles) {
+  const fs::path job = scratch() / "no_step.toml";
+  write_text(job, "[part]\nbuiltin = \"helmet\"\n[output]\nstep = false\nsuggest_tube = false\n");
+  const fs::path out = scratch() / "no_step";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+  ASSERT_LE(r.status, 1) << r.err;
+  for (const char* file : {"tubes.step", "bores.step", "axes.step", "axes.igs"})
+    EXPECT_FALSE(fs::exists(out / file)) << file;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_FALSE(report.contains("step"));
+  for (const auto& c : report["checks"]) EXPECT_NE(c["name"], "step_solid");
+  EXPECT_EQ(slurp(out / ".spiralcool-manifest").find("step"), std::string::npos);
 }
