@@ -514,22 +514,31 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   return s;
 }
 
+/// One channel as the STEP export takes it: its id, its tube (which gets the step_solid check)
+/// and its axis.
+struct StepChannel {
+  const std::string& id;
+  TubeDesign& tube;
+  const std::vector<Vec3>& axis;
+};
+
 /// The tubes as CAD (step/tube_step.h): tubes.step, bores.step, axes.step and axes.igs, one tube
-/// per channel (`ids`, `designs` and `axes` side by side). A channel whose solid could not be
-/// built is left out of the solids with a warning, and its tube gets a failed `step_solid` check
-/// (the solid's volume against π(r_o² − r_i²) × its centre line).
+/// per channel, `channel(i)` for i < n. A channel whose solid could not be built is left out of
+/// the solids with a warning, and its tube gets a failed `step_solid` check (the solid's volume
+/// against π(r_o² − r_i²) × its centre line).
+template <class Channel>
 StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
-                                    const std::string& source, const std::vector<std::string>& ids,
-                                    const std::vector<TubeDesign*>& designs,
-                                    const std::vector<const std::vector<Vec3>*>& axes,
+                                    const std::string& source, size_t n, Channel channel,
                                     const Console& console) {
+  console.progress("STEP tubes, bores and axes");
   const TubeOptions to = tube_options(job);
   std::vector<StepTube> in;
-  for (size_t i = 0; i < designs.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
+    const StepChannel c = channel(i);
     StepTube t;
-    t.name = ids[i];
-    t.path = designs[i]->fit.path;
-    t.axis = *axes[i];
+    t.name = c.id;
+    t.path = c.tube.fit.path;
+    t.axis = c.axis;
     t.od_mm = to.od_mm;
     t.wall_mm = to.wall_mm;
     in.push_back(std::move(t));
@@ -551,7 +560,7 @@ StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
   for (size_t i = 0; i < r.tubes.size(); ++i) {
     const StepShape& s = r.tubes[i];
     const double error = s.written ? std::abs(s.volume_mm3 / s.exact_volume_mm3 - 1.0) : 1.0;
-    designs[i]->checks.push_back(Check::at_most("step_solid", error, 0.005).on(s.name));
+    channel(i).tube.checks.push_back(Check::at_most("step_solid", error, 0.005).on(s.name));
   }
   return r;
 }
@@ -661,16 +670,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
 
   std::optional<StepExportResult> step;
   if (job.step) {
-    console.progress("STEP tubes, bores and axes");
-    std::vector<std::string> ids;
-    std::vector<TubeDesign*> designs;
-    std::vector<const std::vector<Vec3>*> axes;
-    for (size_t i = 0; i < tubes.designs.size(); ++i) {
-      ids.push_back(design.channels[i].id);
-      designs.push_back(&tubes.designs[i]);
-      axes.push_back(&design.channels[i].points);
-    }
-    step = write_step_outputs(out, job, part.source, ids, designs, axes, console);
+    step = write_step_outputs(
+        out, job, part.source, tubes.designs.size(),
+        [&](size_t i) {
+          return StepChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+        },
+        console);
     clock.lap("step");
   }
 
@@ -763,18 +768,13 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     write_tube_tables(out, id, bent.back().tube);
   }
   std::optional<StepExportResult> step;
-  if (job.step) {
-    console.progress("STEP tubes, bores and axes");
-    std::vector<std::string> ids;
-    std::vector<TubeDesign*> designs;
-    std::vector<const std::vector<Vec3>*> axis_points;
-    for (size_t i = 0; i < bent.size(); ++i) {
-      ids.push_back(bent[i].id);
-      designs.push_back(&bent[i].tube);
-      axis_points.push_back(&axes[i].second);
-    }
-    step = write_step_outputs(out, job, f.axes, ids, designs, axis_points, console);
-  }
+  if (job.step)
+    step = write_step_outputs(
+        out, job, f.axes, bent.size(),
+        [&](size_t i) {
+          return StepChannel{bent[i].id, bent[i].tube, axes[i].second};
+        },
+        console);
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
   if (step) report["step"] = step_json(*step);
   write_file(out.file("report.json"), report.dump(2) + "\n");

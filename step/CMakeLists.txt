@@ -4,6 +4,7 @@
 add_library(spiralcool_step STATIC
   step_part.h
   step_part.cpp
+  muted_messenger.h
   tube_step.h
   tube_step.cpp
 )

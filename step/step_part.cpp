@@ -3,9 +3,6 @@
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_SequenceOfPrinters.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
@@ -21,29 +18,11 @@
 #include <filesystem>
 
 #include "core/errors.h"
+#include "step/muted_messenger.h"
 
 namespace spiralcool {
 
-namespace {
-
-/// OpenCASCADE's default messenger prints what its STEP reader finds wrong ("**** ERR StepFile :
-/// …", in colour, on stdout) before SpiralCool says it in its own one line. While it lives, the
-/// messenger has no printers; the one before is restored after.
-class MutedMessenger {
- public:
-  MutedMessenger() : messenger_(Message::DefaultMessenger()), printers_(messenger_->Printers()) {
-    messenger_->ChangePrinters().Clear();
-  }
-  ~MutedMessenger() { messenger_->ChangePrinters() = printers_; }
-  MutedMessenger(const MutedMessenger&) = delete;
-  MutedMessenger& operator=(const MutedMessenger&) = delete;
-
- private:
-  Handle(Message_Messenger) messenger_;
-  Message_SequenceOfPrinters printers_;
-};
-
-}  // namespace
+namespace {}  // namespace
 
 std::string step_library_version() {
   return "OpenCASCADE " OCC_VERSION_COMPLETE;

@@ -21,9 +21,6 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_SequenceOfPrinters.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPCAFControl_Writer.hxx>
 #include <STEPControl_Controller.hxx>
@@ -63,6 +60,7 @@
 #include <tuple>
 
 #include "core/errors.h"
+#include "step/muted_messenger.h"
 
 namespace spiralcool {
 
@@ -82,22 +80,6 @@ constexpr double kVolumeTolerance = 0.005;
 /// Fixed header fields: a date or a file path in a header would make every rerun differ.
 constexpr const char* kFixedTimeStamp = "2000-01-01T00:00:00";
 constexpr const char* kFixedIgesDate = "20000101.000000";
-
-/// OpenCASCADE's translators print to stdout through the default messenger; SpiralCool speaks
-/// for itself. Muted while it lives.
-class MutedMessenger {
- public:
-  MutedMessenger() : messenger_(Message::DefaultMessenger()), printers_(messenger_->Printers()) {
-    messenger_->ChangePrinters().Clear();
-  }
-  ~MutedMessenger() { messenger_->ChangePrinters() = printers_; }
-  MutedMessenger(const MutedMessenger&) = delete;
-  MutedMessenger& operator=(const MutedMessenger&) = delete;
-
- private:
-  Handle(Message_Messenger) messenger_;
-  Message_SequenceOfPrinters printers_;
-};
 
 /// Interface_Static is process-wide: one translator at a time.
 std::mutex& translator_mutex() {

@@ -56,6 +56,24 @@ void expect_design(const Case& c) {
               << c.name << " channels " << a + 1 << ", " << b + 1;
 }
 
+/// W = 20 and a bender of radius 36.
+SurfacePipelineOptions bent_at_36() {
+  SurfacePipelineOptions o;
+  o.spiral.pitch_mm = 20.0;
+  o.spiral.bend_radius_mm = 36.0;
+  return o;
+}
+
+/// The surface designed (at bent_at_36) with `flag` off, then on.
+std::pair<SurfaceDesign, SurfaceDesign> designs_without_and_with(
+    const Mesh& m, bool SurfacePipelineOptions::*flag) {
+  SurfacePipelineOptions o = bent_at_36();
+  o.*flag = false;
+  SurfaceDesign without = design_surface(m, o);
+  o.*flag = true;
+  return {std::move(without), design_surface(m, o)};
+}
+
 }  // namespace
 
 TEST(SurfacePipeline, DiskGetsOneChannel) {
@@ -284,13 +302,8 @@ TEST(SurfacePipeline, TheMiddleALongPlatesSpiralCannotReachGetsAPocketsPassThePi
   // the separation limit from the spiral round it, and the coverage rises by what it covers.
   const Mesh m =
       make_grid_region(0, 0, 300, 120, [](double, double) { return true; }, {2.0, 0.2, 7});
-  SurfacePipelineOptions o;
-  o.spiral.pitch_mm = 20.0;
-  o.spiral.bend_radius_mm = 36.0;
-  o.fill_pockets = false;
-  const SurfaceDesign bare = design_surface(m, o);
-  o.fill_pockets = true;
-  const SurfaceDesign d = design_surface(m, o);
+  const SurfacePipelineOptions o = bent_at_36();
+  const auto [bare, d] = designs_without_and_with(m, &SurfacePipelineOptions::fill_pockets);
   ASSERT_EQ(bare.channels.size(), 1u);
   ASSERT_EQ(d.channels.size(), 2u);
   // The region's own channel is the same either way.
@@ -335,13 +348,8 @@ TEST(SurfacePipeline, ASpiralWindsRoundAPinsHoleInsteadOfDoublingBackAlongItsCut
                                            std::hypot(x - cx, y - cy) > r;
                                   },
                                   {2.0, 0.2, 13});
-  SurfacePipelineOptions o;
-  o.spiral.pitch_mm = 20.0;
-  o.spiral.bend_radius_mm = 36.0;
-  o.round_holes = false;
-  const SurfaceDesign cut = design_surface(m, o);
-  o.round_holes = true;
-  const SurfaceDesign d = design_surface(m, o);
+  const SurfacePipelineOptions o = bent_at_36();
+  const auto [cut, d] = designs_without_and_with(m, &SurfacePipelineOptions::round_holes);
   ASSERT_EQ(d.decomposition.holes_cut, 1);
   ASSERT_GE(d.channels.size(), 1u);
   const ChannelAxis& c = d.channels[0];
