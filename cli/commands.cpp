@@ -30,8 +30,10 @@
 #include "export/report.h"
 #include "export/surface_map.h"
 #include "export/tables.h"
+#include "export/tube_drawing.h"
 #include "step/step_part.h"
 #include "step/tube_step.h"
+#include "step/tube_views.h"
 
 namespace fs = std::filesystem;
 
@@ -514,9 +516,9 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   return s;
 }
 
-/// One channel as the STEP export takes it: its id, its tube (which gets the step_solid check)
-/// and its axis.
-struct StepChannel {
+/// One channel as the STEP export and the drawings take it: its id, its tube (which gets the
+/// step_solid check) and its axis.
+struct CadChannel {
   const std::string& id;
   TubeDesign& tube;
   const std::vector<Vec3>& axis;
@@ -534,7 +536,7 @@ StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
   const TubeOptions to = tube_options(job);
   std::vector<StepTube> in;
   for (size_t i = 0; i < n; ++i) {
-    const StepChannel c = channel(i);
+    const CadChannel c = channel(i);
     StepTube t;
     t.name = c.id;
     t.path = c.tube.fit.path;
@@ -563,6 +565,61 @@ StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
     channel(i).tube.checks.push_back(Check::at_most("step_solid", error, 0.005).on(s.name));
   }
   return r;
+}
+
+/// drawings/<channel>.svg (and <channel>-2.svg … for its tables), one per tube
+/// (export/tube_drawing.h), the views by OpenCASCADE's hidden-line removal (step/tube_views.h).
+/// A tube whose views cannot be made gets a warning and no drawing; the files written are
+/// returned.
+template <class Channel>
+std::vector<std::string> write_drawings(const StagedDirectory& out, const Job& job,
+                                        const std::string& source, const std::string& job_file,
+                                        size_t n, Channel channel, const Console& console) {
+  console.progress("shop drawings");
+  const TubeOptions to = tube_options(job);
+  const std::vector<DrawingAxes> axes = drawing_views();
+  std::vector<ViewAxes> view_axes;
+  for (const DrawingAxes& a : axes) view_axes.push_back({a.toward_viewer, a.right});
+  std::vector<ViewedTube> tubes;
+  for (size_t i = 0; i < n; ++i) tubes.push_back({channel(i).tube.fit.path, to.od_mm, to.wall_mm});
+  std::vector<TubeViews> views = tube_views(tubes, view_axes);
+  std::vector<std::string> written;
+  for (size_t i = 0; i < n; ++i) {
+    const CadChannel c = channel(i);
+    if (!views[i].problem.empty()) {
+      console.warning("channel " + c.id + ": no drawing: " + views[i].problem);
+      continue;
+    }
+    TubeDrawing d;
+    d.channel = c.id;
+    d.part = std::filesystem::path(source).filename().string();
+    d.job = job_file.empty() ? "" : std::filesystem::path(job_file).filename().string();
+    d.tool = std::string("SpiralCool ") + SPIRALCOOL_VERSION;
+    d.od_mm = to.od_mm;
+    d.wall_mm = to.wall_mm;
+    d.material = job.tube_material;
+    d.process = job.bender_process;
+    d.path = c.tube.fit.path;
+    d.lra = c.tube.fit.lra;
+    d.machine = c.tube.machine;
+    d.max_deviation_mm = c.tube.fit.max_deviation_mm;
+    for (size_t k = 0; k < axes.size(); ++k) {
+      DrawingView v;
+      v.axes = axes[k];
+      v.visible = std::move(views[i].views[k].visible);
+      v.smooth = std::move(views[i].views[k].smooth);
+      v.hidden = std::move(views[i].views[k].hidden);
+      d.views.push_back(std::move(v));
+    }
+    const std::vector<std::string> sheets = tube_drawing_svg(d);
+    for (size_t k = 0; k < sheets.size(); ++k) {
+      const std::string name =
+          "drawings/" + c.id + (k == 0 ? "" : "-" + std::to_string(k + 1)) + ".svg";
+      write_file(out.file(name), sheets[k]);
+      written.push_back(name);
+    }
+  }
+  return written;
 }
 
 /// report.json's `step`: the files written and, per channel, its solids' volumes.
@@ -673,10 +730,20 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     step = write_step_outputs(
         out, job, part.source, tubes.designs.size(),
         [&](size_t i) {
-          return StepChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+          return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
         },
         console);
     clock.lap("step");
+  }
+  std::vector<std::string> drawings;
+  if (job.drawings) {
+    drawings = write_drawings(
+        out, job, part.source, f.job, tubes.designs.size(),
+        [&](size_t i) {
+          return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+        },
+        console);
+    clock.lap("drawings");
   }
 
   write_outputs(out, job, part, design, tubes, suggestion, step, clock);
@@ -772,7 +839,14 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     step = write_step_outputs(
         out, job, f.axes, bent.size(),
         [&](size_t i) {
-          return StepChannel{bent[i].id, bent[i].tube, axes[i].second};
+          return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
+        },
+        console);
+  if (job.drawings)
+    write_drawings(
+        out, job, f.axes, f.job, bent.size(),
+        [&](size_t i) {
+          return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
         },
         console);
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);

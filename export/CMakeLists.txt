@@ -14,6 +14,9 @@ add_library(spiralcool_export STATIC
   ply.cpp
   surface_map.h
   surface_map.cpp
+  svg_text.h
+  tube_drawing.h
+  tube_drawing.cpp
 )
 target_include_directories(spiralcool_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_export PUBLIC spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 
 #include "core/format.h"
 #include "export/export_error.h"
+#include "export/svg_text.h"
 
 namespace spiralcool {
 
@@ -41,31 +42,6 @@ std::string fixed1(double v) {
   std::string s;
   put_fixed1(s, v);
   return s;
-}
-
-std::string fixed(double v, int decimals) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  std::string s = b;
-  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // no "-0"
-  return s;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 /// A point as "x y" (or "x,y") in px with one decimal.

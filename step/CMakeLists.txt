@@ -5,12 +5,16 @@ add_library(spiralcool_step STATIC
   step_part.h
   step_part.cpp
   muted_messenger.h
+  tube_solid.h
+  tube_solid.cpp
   tube_step.h
+  tube_views.h
+  tube_views.cpp
   tube_step.cpp
 )
 target_include_directories(spiralcool_step PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_step PUBLIC spiralcool_core spiralcool_bending
-  PRIVATE TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBO TKOffset TKShHealing
+  PRIVATE TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKHLR TKBO TKOffset TKShHealing
           TKGeomAlgo TKGeomBase TKMesh TKTopAlgo TKBRep TKG3d TKG2d TKMath TKernel)
 # OpenCASCADE's targets carry no include directory (shared/design/occt-notes.md); SYSTEM keeps its
 # headers' warnings out of ours.

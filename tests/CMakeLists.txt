@@ -53,6 +53,7 @@ target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(export_tests
+  export/tube_drawing_test.cpp
   export/output_dir_test.cpp
   export/tables_test.cpp
   export/ply_test.cpp
@@ -65,7 +66,7 @@ gtest_discover_tests(export_tests DISCOVERY_TIMEOUT 60)
 # The STEP fixtures are written with OpenCASCADE itself (tests/step/step_fixtures.h).
 set(SPIRALCOOL_TEST_OCCT TKPrim TKSTEP TKXSBase TKTopAlgo TKBRep TKernel)
 
-add_executable(step_tests step/step_part_test.cpp step/tube_step_test.cpp)
+add_executable(step_tests step/step_part_test.cpp step/tube_step_test.cpp step/tube_views_test.cpp)
 target_link_libraries(step_tests PRIVATE spiralcool_step GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
 target_include_directories(step_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(step_tests PRIVATE ${SPIRALCOOL_WARNINGS})

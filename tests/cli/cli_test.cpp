@@ -689,6 +689,14 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     }
   }
   EXPECT_EQ(report["step"]["files"].size(), 4u);
+  // A shop drawing per tube, its views and its tables' sheets.
+  for (const auto& c : report["channels"]) {
+    const std::string id = c["id"];
+    const std::string sheet = slurp(out / "drawings" / (id + ".svg"));
+    EXPECT_NE(sheet.find(">TUBE " + id + "<"), std::string::npos) << id;
+    EXPECT_NE(sheet.find(">ISOMETRIC<"), std::string::npos) << id;
+    EXPECT_TRUE(fs::exists(out / "drawings" / (id + "-2.svg"))) << id;
+  }
   const std::string axes = slurp(out / "axes.csv");
   EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
   EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);
@@ -1076,7 +1084,8 @@ TEST(Cli, ExitStatus1ComesWithACompleteOutputDirectory) {
   for (auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
   EXPECT_EQ(files, (std::set<std::string>{".spiralcool-manifest", "report.json", "tube_h_lra.csv",
                                           "tube_h_machine.csv", "tube_h_xyz.csv", "tubes.step",
-                                          "bores.step", "axes.step", "axes.igs"}));
+                                          "bores.step", "axes.step", "axes.igs", "drawings"}));
+  EXPECT_TRUE(fs::exists(out / "drawings" / "h.svg"));
   EXPECT_EQ(slurp(out / "tube_h_xyz.csv").rfind("point,x,y,z,clr\n", 0), 0u);
   EXPECT_EQ(slurp(out / "tube_h_lra.csv").rfind("bend,l,r,a,clr\n", 0), 0u);
   EXPECT_EQ(slurp(out / "tube_h_machine.csv").rfind("bend,y,b,c,clr\n", 0), 0u);
@@ -1148,9 +1157,11 @@ TEST(Cli, SuggestTubeFalseLaysOutNoOtherTube) {
   EXPECT_TRUE(fs::exists(out / "tubes.step"));
 }
 
-TEST(Cli, StepFalseWritesNoCadFiles) {
+TEST(Cli, StepAndDrawingsFalseWriteNoCadFilesAndNoDrawings) {
   const fs::path job = scratch() / "no_step.toml";
-  write_text(job, "[part]\nbuiltin = \"helmet\"\n[output]\nstep = false\nsuggest_tube = false\n");
+  write_text(job,
+             "[part]\nbuiltin = \"helmet\"\n[output]\nstep = false\ndrawings = false\n"
+             "suggest_tube = false\n");
   const fs::path out = scratch() / "no_step";
   const Outcome r = run("run --job " + job.string() + " --out " + out.string());
   ASSERT_LE(r.status, 1) << r.err;
@@ -1160,4 +1171,5 @@ TEST(Cli, StepFalseWritesNoCadFiles) {
   EXPECT_FALSE(report.contains("step"));
   for (const auto& c : report["checks"]) EXPECT_NE(c["name"], "step_solid");
   EXPECT_EQ(slurp(out / ".spiralcool-manifest").find("step"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "drawings"));
 }
