@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bending/arc_fit.h"
 #include "bending/channel_tubes.h"
 #include "bending/legs.h"
 #include "bending/tube_design.h"
@@ -25,9 +26,11 @@
 #include "core/surface/surface_pipeline.h"
 #include "export/bend_report.h"
 #include "export/export_error.h"
+#include "export/mold_overview.h"
 #include "export/output_dir.h"
 #include "export/ply.h"
 #include "export/report.h"
+#include "export/report_page.h"
 #include "export/surface_map.h"
 #include "export/tables.h"
 #include "export/tube_drawing.h"
@@ -622,6 +625,50 @@ std::vector<std::string> write_drawings(const StagedDirectory& out, const Job& j
   return written;
 }
 
+/// drawings/cavity.svg and drawings/core.svg: each mould half seen along the draw direction,
+/// with its tubes, pins and keep-outs (export/mold_overview.h). A half without a working surface
+/// gets none.
+std::vector<std::string> write_overviews(const StagedDirectory& out, const Job& job,
+                                         const LoadedPart& part, const PartDesign& d,
+                                         const Tubes& tubes, const PartPipelineOptions& options) {
+  const TubeOptions to = tube_options(job);
+  const Vec3 draw = vec(job.draw).normalized();
+  std::vector<std::string> written;
+  for (const char* half : {"cavity", "core"}) {
+    MoldOverview o;
+    o.half = half;
+    o.part = std::filesystem::path(part.source).filename().string();
+    o.tool = std::string("SpiralCool ") + SPIRALCOOL_VERSION;
+    o.od_mm = to.od_mm;
+    o.wall_mm = to.wall_mm;
+    o.material = job.tube_material;
+    const int side = o.half == "cavity" ? 1 : -1;
+    o.toward_viewer = side * draw;
+    // x along the model's X where the draw direction allows, else along Y.
+    const Vec3 ref = std::abs(draw.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    o.right = (ref - ref.dot(draw) * draw).normalized();
+    o.part_mesh = &part.mesh;
+    o.block = d.block;
+    for (const WorkingSurface& s : d.surfaces)
+      if (s.half == o.half) o.surfaces.push_back(&s.mesh);
+    if (o.surfaces.empty()) continue;
+    for (size_t i = 0; i < d.channels.size(); ++i) {
+      const auto s = std::find_if(d.surfaces.begin(), d.surfaces.end(),
+                                  [&](const auto& w) { return w.name == d.channel_surface[i]; });
+      if (s == d.surfaces.end() || s->half != o.half) continue;
+      const TubeFit& fit = tubes.designs[i].fit;
+      o.tubes.push_back({d.channels[i].id, sample_path(fit.path, fit.lra, 2.0),
+                         fit.lra.cut_length_mm, fit.path.bends()});
+    }
+    for (const KeepOut& z : options.keep_outs)
+      if (keep_out_in_half(z, draw, side)) o.zones.push_back(z);
+    const std::string name = std::string("drawings/") + half + ".svg";
+    write_file(out.file(name), mold_overview_svg(o));
+    written.push_back(name);
+  }
+  return written;
+}
+
 /// report.json's `step`: the files written and, per channel, its solids' volumes.
 nlohmann::json step_json(const StepExportResult& r) {
   nlohmann::json j;
@@ -642,6 +689,27 @@ nlohmann::json step_json(const StepExportResult& r) {
     j["channels"].push_back(c);
   }
   return j;
+}
+
+/// Every file written so far into the staging folder, by name, for report.html's links; the maps'
+/// and drawings' texts to inline.
+std::vector<PageFile> page_files(const StagedDirectory& out) {
+  std::vector<PageFile> files;
+  for (const auto& e : fs::recursive_directory_iterator(out.path())) {
+    if (!e.is_regular_file()) continue;
+    PageFile f;
+    f.name = e.path().lexically_relative(out.path()).generic_string();
+    if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".svg") == 0) {
+      std::ifstream in(e.path(), std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      f.svg = text.str();
+    }
+    files.push_back(std::move(f));
+  }
+  std::sort(files.begin(), files.end(),
+            [](const PageFile& a, const PageFile& b) { return a.name < b.name; });
+  return files;
 }
 
 /// Everything `run` writes: tube tables, working surfaces, axes, regions, the maps and the report.
@@ -679,6 +747,7 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
   if (suggestion) report["tube_suggestion"] = tube_suggestion_json(*suggestion);
   if (step) report["step"] = step_json(*step);
   write_file(out.file("report.json"), report.dump(2) + "\n");
+  write_file(out.file("report.html"), report_html(report, page_files(out)));
 }
 
 /// Names every failed check on stderr; 1 when one failed, else 0.
@@ -743,6 +812,9 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
           return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
         },
         console);
+    const std::vector<std::string> overviews =
+        write_overviews(out, job, part, design, tubes, options);
+    drawings.insert(drawings.end(), overviews.begin(), overviews.end());
     clock.lap("drawings");
   }
 

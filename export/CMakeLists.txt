@@ -15,6 +15,12 @@ add_library(spiralcool_export STATIC
   surface_map.h
   surface_map.cpp
   svg_text.h
+  drawing_sheet.h
+  drawing_sheet.cpp
+  mold_overview.h
+  mold_overview.cpp
+  report_page.h
+  report_page.cpp
   tube_drawing.h
   tube_drawing.cpp
 )

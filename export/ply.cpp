@@ -1,5 +1,9 @@
 #include "export/ply.h"
 
+#include "export/colour_map.h"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -25,18 +29,36 @@ std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces) {
   for (size_t i = 0; i < surfaces.size(); ++i)
     out += "comment surface " + std::to_string(i) + " " + surfaces[i].name + "\n";
   out += "element vertex " + std::to_string(nv) +
-         "\nproperty double x\nproperty double y\nproperty double z\nproperty double bdm\n";
+         "\nproperty double x\nproperty double y\nproperty double z\nproperty double bdm\n"
+         "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "element face " + std::to_string(nf) +
          "\nproperty list uchar int vertex_indices\nproperty int surface\nproperty int region\n"
          "end_header\n";
-  for (const auto& s : surfaces)
+  for (const auto& s : surfaces) {
+    // Coloured as maps/<surface>.svg: viridis from the surface's smallest to its largest
+    // boundary distance, so a mesh viewer shows the same map.
+    double lo = 0, hi = 0;
+    if (!s.bdm->empty()) {
+      const auto [a, b] = std::minmax_element(s.bdm->begin(), s.bdm->end());
+      lo = *a;
+      hi = *b;
+    }
+    auto byte = [](double c) {
+      return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 255.0)));
+    };
     for (auto v : s.mesh->vertices()) {
       const Vec3& p = s.mesh->point(v);
+      const double d = (*s.bdm)[v.idx()];
       put(out, p.x());
       put(out, p.y());
       put(out, p.z());
-      put(out, (*s.bdm)[v.idx()]);
+      put(out, d);
+      const Rgb c = viridis(hi > lo ? (d - lo) / (hi - lo) : 0.0);
+      put(out, byte(c.r));
+      put(out, byte(c.g));
+      put(out, byte(c.b));
     }
+  }
   int base = 0;
   for (size_t i = 0; i < surfaces.size(); ++i) {
     const auto& s = surfaces[i];

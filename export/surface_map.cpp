@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/format.h"
+#include "export/colour_map.h"
 #include "export/export_error.h"
 #include "export/svg_text.h"
 
@@ -52,31 +53,6 @@ void put_xy(std::string& out, const Eigen::Vector2d& p, char sep = ' ') {
 }
 
 // ---- Colours ----------------------------------------------------------------------------------
-
-struct Rgb {
-  double r, g, b;
-};
-
-/// matplotlib's viridis at 0, 0.1, …, 1 (perceptually uniform, readable in grey and by the
-/// colour-blind); linear in between.
-Rgb viridis(double t) {
-  static constexpr std::array<std::array<int, 3>, 11> k = {{{0x44, 0x01, 0x54},
-                                                            {0x48, 0x24, 0x75},
-                                                            {0x41, 0x44, 0x87},
-                                                            {0x35, 0x5f, 0x8d},
-                                                            {0x2a, 0x78, 0x8e},
-                                                            {0x21, 0x91, 0x8c},
-                                                            {0x22, 0xa8, 0x84},
-                                                            {0x44, 0xbf, 0x70},
-                                                            {0x7a, 0xd1, 0x51},
-                                                            {0xbd, 0xdf, 0x26},
-                                                            {0xfd, 0xe7, 0x25}}};
-  t = std::clamp(t, 0.0, 1.0) * 10.0;
-  const int i = std::min(9, static_cast<int>(t));
-  const double f = t - i;
-  auto mix = [&](int c) { return k[i][c] + f * (k[i + 1][c] - k[i][c]); };
-  return {mix(0), mix(1), mix(2)};
-}
 
 /// The colour of level `i` of kLevels (the middle of its band).
 Rgb level_colour(int i) {

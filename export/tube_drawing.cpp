@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "export/drawing_sheet.h"
 #include "export/export_error.h"
 #include "export/svg_text.h"
 
@@ -11,63 +12,13 @@ namespace spiralcool {
 
 namespace {
 
+using namespace sheet;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// The sheet and where things go on it (mm, y down). ISO 5457: a 20 mm filing margin on the left,
-/// 10 mm elsewhere.
-struct Layout {
-  double w, h;
-  const char* name;
-  double frame_l = 20, frame = 10;
-  double column_w;  ///< the right-hand column: tube data, title block
-  double title_h;   ///< the title block's height
-  double grid_x0() const { return frame_l + 2; }
-  double grid_x1() const { return w - frame - column_w - 4; }
-  double grid_y0() const { return frame + 2; }
-  double grid_y1() const { return h - frame - 2; }
-  double column_x0() const { return w - frame - column_w; }
-};
-
-Layout layout(bool a4) {
-  if (a4) return {297, 210, "A4 landscape", 20, 10, 82, 50};
-  return {420, 297, "A3 landscape", 20, 10, 110, 56};
-}
 
 /// Room a view's dimensions take, below it and left of it (mm on paper), and its name above it.
 constexpr double kDimensionRoom = 11;
 constexpr double kNameRoom = 7;
-/// Standard scales, largest first.
-constexpr double kScales[] = {5,   2,    1,    0.5,  0.4, 0.2,
-                              0.1, 0.05, 0.04, 0.02, 0.01};  // 1:2.5 … 1:25 too
-
-std::string scale_text(double s) {
-  if (s >= 1) return fixed(s, 0) + ":1";
-  const double inv = 1 / s;
-  return "1:" + fixed(inv, std::abs(inv - std::round(inv)) < 1e-9 ? 0 : 1);
-}
-
-/// The largest standard scale at which `size` (model mm) fits in `room` (paper mm).
-double fit_scale(const Eigen::Vector2d& size, const Eigen::Vector2d& room) {
-  for (double s : kScales)
-    if (size.x() * s <= room.x() && size.y() * s <= room.y()) return s;
-  return kScales[std::size(kScales) - 1];
-}
-
-struct Box2 {
-  Eigen::Vector2d lo{kInf, kInf}, hi{-kInf, -kInf};
-  void add(const Eigen::Vector2d& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  bool empty() const { return !(lo.x() <= hi.x()); }
-  Eigen::Vector2d size() const {
-    return empty() ? Eigen::Vector2d(Eigen::Vector2d::Zero()) : Eigen::Vector2d(hi - lo);
-  }
-  Eigen::Vector2d mid() const {
-    return empty() ? Eigen::Vector2d(Eigen::Vector2d::Zero()) : Eigen::Vector2d(0.5 * (lo + hi));
-  }
-};
-
 Box2 view_box(const DrawingView& v) {
   Box2 b;
   for (const auto* lines : {&v.visible, &v.smooth, &v.hidden})
@@ -79,19 +30,6 @@ Box2 view_box(const DrawingView& v) {
 Eigen::Vector2d project(const DrawingAxes& a, const Vec3& p) {
   const Vec3 up = a.toward_viewer.cross(a.right);
   return {p.dot(a.right), p.dot(up)};
-}
-
-/// Model 2D (mm, y up) to paper (mm, y down): the view's box centred on `centre` at `scale`.
-struct Placement {
-  Eigen::Vector2d centre, mid;
-  double scale;
-  Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
-    return {centre.x() + (p.x() - mid.x()) * scale, centre.y() - (p.y() - mid.y()) * scale};
-  }
-};
-
-std::string xy(const Eigen::Vector2d& p) {
-  return fixed(p.x(), 2) + "," + fixed(p.y(), 2);
 }
 
 void put_lines(std::string& out, const std::vector<DrawingPolyline>& lines, const Placement& at,
@@ -108,53 +46,6 @@ void put_lines(std::string& out, const std::vector<DrawingPolyline>& lines, cons
   }
 }
 
-std::string text(const Eigen::Vector2d& at, const std::string& s, const char* cls,
-                 const char* anchor = "start", double rotate = 0) {
-  std::string out = "<text class=\"" + std::string(cls) + "\" x=\"" + fixed(at.x(), 2) + "\" y=\"" +
-                    fixed(at.y(), 2) + "\" text-anchor=\"" + anchor + "\"";
-  if (rotate != 0)
-    out += " transform=\"rotate(" + fixed(rotate, 0) + " " + fixed(at.x(), 2) + " " +
-           fixed(at.y(), 2) + ")\"";
-  return out + ">" + xml_escape(s) + "</text>\n";
-}
-
-std::string line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* cls) {
-  return "<line class=\"" + std::string(cls) + "\" x1=\"" + fixed(a.x(), 2) + "\" y1=\"" +
-         fixed(a.y(), 2) + "\" x2=\"" + fixed(b.x(), 2) + "\" y2=\"" + fixed(b.y(), 2) + "\"/>\n";
-}
-
-std::string rect(double x, double y, double w, double h, const char* cls) {
-  return "<rect class=\"" + std::string(cls) + "\" x=\"" + fixed(x, 2) + "\" y=\"" + fixed(y, 2) +
-         "\" width=\"" + fixed(w, 2) + "\" height=\"" + fixed(h, 2) + "\"/>\n";
-}
-
-/// A filled arrowhead at `tip`, pointing along `dir` (unit, paper).
-std::string arrow(const Eigen::Vector2d& tip, const Eigen::Vector2d& dir) {
-  const Eigen::Vector2d n(-dir.y(), dir.x());
-  const Eigen::Vector2d a = tip - 2.5 * dir + 0.7 * n, b = tip - 2.5 * dir - 0.7 * n;
-  return "<polygon class=\"a\" points=\"" + xy(tip) + " " + xy(a) + " " + xy(b) + "\"/>\n";
-}
-
-/// A dimension between paper points a and b (horizontal or vertical), its line `offset` away
-/// (towards −y for horizontal … the caller picks), its value in model mm.
-std::string dimension(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                      const Eigen::Vector2d& offset, double value) {
-  std::string out;
-  const Eigen::Vector2d da = a + offset, db = b + offset;
-  const Eigen::Vector2d out_dir = offset.normalized();
-  out += line(a + 1.0 * out_dir, da + 1.5 * out_dir, "d");
-  out += line(b + 1.0 * out_dir, db + 1.5 * out_dir, "d");
-  out += line(da, db, "d");
-  const Eigen::Vector2d along = (db - da).normalized();
-  out += arrow(da, -along);
-  out += arrow(db, along);
-  const Eigen::Vector2d mid = 0.5 * (da + db) + 1.2 * out_dir;
-  const bool vertical = std::abs(along.y()) > std::abs(along.x());
-  out += text(vertical ? Eigen::Vector2d(mid.x() - 0.4, mid.y()) : mid, fixed(value, 1), "dim",
-              "middle", vertical ? -90 : 0);
-  return out;
-}
-
 /// The middle of bend i's arc (3D): P + w·(clr / cos(θ/2) − clr), w the unit bisector.
 Vec3 arc_middle(const TubePath& p, size_t i) {
   const Vec3 u = (p.points[i] - p.points[i - 1]).normalized();
@@ -165,67 +56,19 @@ Vec3 arc_middle(const TubePath& p, size_t i) {
   return p.points[i] + w.normalized() * (p.clr[i] / std::cos(0.5 * theta) - p.clr[i]);
 }
 
-std::string style() {
-  return "<style>\n"
-         ".v{stroke:#000;stroke-width:0.5;fill:none;stroke-linecap:round;stroke-linejoin:round}\n"
-         ".s{stroke:#777;stroke-width:0.18;fill:none}\n"
-         ".h{stroke:#000;stroke-width:0.25;fill:none;stroke-dasharray:1.5 0.8}\n"
-         ".d{stroke:#000;stroke-width:0.18;fill:none}\n"
-         ".f{stroke:#000;stroke-width:0.5;fill:none}\n"
-         ".a{fill:#000;stroke:none}\n"
-         ".b{fill:#c00;stroke:none}\n"
-         "text{font-family:'DejaVu Sans',Arial,sans-serif;fill:#000}\n"
-         ".dim{font-size:2.5px}\n"
-         ".bn{font-size:2.2px;fill:#c00}\n"
-         ".vn{font-size:3.5px;font-weight:bold}\n"
-         ".t{font-size:3px}\n"
-         ".tl{font-size:2.2px;fill:#444}\n"
-         ".tv{font-size:3.5px;font-weight:bold}\n"
-         ".tab{font-size:2.6px}\n"
-         ".tabh{font-size:2.6px;font-weight:bold}\n"
-         "</style>\n";
-}
-
-std::string open_svg(const Layout& L) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(L.w, 0) + "mm\" height=\"" +
-         fixed(L.h, 0) + "mm\" viewBox=\"0 0 " + fixed(L.w, 0) + " " + fixed(L.h, 0) + "\">\n" +
-         style() + "<rect x=\"0\" y=\"0\" width=\"" + fixed(L.w, 0) + "\" height=\"" +
-         fixed(L.h, 0) + "\" fill=\"#fff\"/>\n" +
-         rect(L.frame_l, L.frame, L.w - L.frame_l - L.frame, L.h - 2 * L.frame, "f");
-}
-
-/// The title block, bottom right: label above value in each cell.
-std::string title_block(const Layout& L, const TubeDrawing& d, int sheet, int sheets,
-                        const std::string& scale) {
-  const double x0 = L.column_x0(), y0 = L.h - L.frame - L.title_h, w = L.column_w;
-  const double row = L.title_h / 5;
-  std::string out = rect(x0, y0, w, L.title_h, "f");
-  struct Cell {
-    const char* label;
-    std::string value;
-    int row, col, cols;  ///< cols: 1 = half width, 2 = full width
-  };
-  const std::vector<Cell> cells = {
-      {"PART", d.part, 0, 0, 2},
-      {"CHANNEL", d.channel, 1, 0, 1},
-      {"TUBE", "Ø" + fixed(d.od_mm, 1) + " × " + fixed(d.wall_mm, 1) + " " + d.material, 1, 1, 1},
-      {"JOB", d.job.empty() ? "(defaults)" : d.job, 2, 0, 2},
-      {"SCALE", scale, 3, 0, 1},
-      {"PROJECTION", "first angle, mm", 3, 1, 1},
-      {"TOOL", d.tool, 4, 0, 1},
-      {"SHEET", std::to_string(sheet) + " / " + std::to_string(sheets) + "  " + L.name, 4, 1, 1},
-  };
-  for (const Cell& c : cells) {
-    const double cx = x0 + (c.col ? 0.5 * w : 0), cy = y0 + c.row * row;
-    const double cw = c.cols == 2 ? w : 0.5 * w;
-    out += rect(cx, cy, cw, row, "d");
-    out += text({cx + 1.2, cy + 2.6}, c.label, "tl");
-    std::string v = c.value;
-    const size_t fit = static_cast<size_t>(cw / 2.1);  // characters that fit at 3.5 px
-    if (v.size() > fit) v = "…" + v.substr(v.size() - fit + 1);
-    out += text({cx + 1.2, cy + row - 1.6}, v, "tv");
-  }
-  return out;
+/// The title block of a tube's sheet.
+std::string tube_title_block(const Layout& L, const TubeDrawing& d, int sheet, int sheets,
+                             const std::string& scale) {
+  return title_block(
+      L,
+      {{"PART", d.part, 0, 0, 2},
+       {"CHANNEL", d.channel, 1, 0, 1},
+       {"TUBE", "Ø" + fixed(d.od_mm, 1) + " × " + fixed(d.wall_mm, 1) + " " + d.material, 1, 1, 1},
+       {"JOB", d.job.empty() ? "(defaults)" : d.job, 2, 0, 2},
+       {"SCALE", scale, 3, 0, 1},
+       {"PROJECTION", "first angle, mm", 3, 1, 1},
+       {"TOOL", d.tool, 4, 0, 1},
+       {"SHEET", std::to_string(sheet) + " / " + std::to_string(sheets) + "  " + L.name, 4, 1, 1}});
 }
 
 const char* kViewOrder[] = {"FRONT", "LEFT SIDE", "TOP", "ISOMETRIC"};
@@ -360,7 +203,7 @@ std::vector<std::string> tube_drawing_svg(const TubeDrawing& d, const TubeDrawin
     y += 4;
     s += text({x, y}, "Dimensions: the tube's outline, mm.", "tl");
   }
-  s += title_block(L, d, 1, sheets, scale_text(scale));
+  s += tube_title_block(L, d, 1, sheets, scale_text(scale));
   s += "</svg>\n";
   std::vector<std::string> out = {std::move(s)};
 
@@ -397,7 +240,7 @@ std::vector<std::string> tube_drawing_svg(const TubeDrawing& d, const TubeDrawin
         for (size_t h = 0; h < 8; ++h) t += text({x0 + col_x[h] + 10, y}, cells[h], "tab", "end");
       }
     }
-    t += title_block(L, d, sheet, sheets, "–");
+    t += tube_title_block(L, d, sheet, sheets, "–");
     t += "</svg>\n";
     out.push_back(std::move(t));
   }

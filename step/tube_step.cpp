@@ -59,6 +59,8 @@
 #include <mutex>
 #include <tuple>
 
+#include <tbb/parallel_for.h>
+
 #include "core/errors.h"
 #include "step/muted_messenger.h"
 #include "step/tube_solid.h"
@@ -189,11 +191,26 @@ StepExportResult write_step_files(const std::vector<StepTube>& tubes, const Step
   const MutedMessenger muted;
   StepExportResult result;
   NamedShapes tube_doc, bore_doc, axis_doc;
-  for (const StepTube& t : tubes) {
+  // The sweeps side by side, one tube each; the documents and files after, in channel order.
+  std::vector<TubeSolids> swept(tubes.size());
+  std::vector<std::string> problems(tubes.size());
+  tbb::parallel_for(size_t(0), tubes.size(), [&](size_t i) {
+    const StepTube& t = tubes[i];
+    try {
+      swept[i] = make_tube_solids(t.path, t.od_mm, t.wall_mm, true, true);
+    } catch (const Standard_Failure& e) {
+      problems[i] = "channel " + t.name + ": OpenCASCADE failed: " + e.GetMessageString();
+    } catch (const Error& e) {
+      problems[i] = "channel " + t.name + ": " + e.what();
+    }
+  });
+  for (size_t i = 0; i < tubes.size(); ++i) {
+    const StepTube& t = tubes[i];
     StepShape tube, bore;
     tube.name = bore.name = t.name;
-    try {
-      const TubeSolids solids = make_tube_solids(t.path, t.od_mm, t.wall_mm, true, true);
+    tube.problem = problems[i];
+    if (tube.problem.empty()) {
+      const TubeSolids& solids = swept[i];
       tube.centre_line_mm = bore.centre_line_mm = solids.centre_line_mm;
       tube.exact_volume_mm3 = solids.tube_exact_mm3;
       bore.exact_volume_mm3 = solids.bore_exact_mm3;
@@ -202,12 +219,7 @@ StepExportResult write_step_files(const std::vector<StepTube>& tubes, const Step
       tube_doc.add(solids.tube, t.name);
       bore_doc.add(solids.bore, t.name);
       tube.written = bore.written = true;
-      const TopoDS_Wire& spine = solids.centre_line;
-      axis_doc.add(spine, t.name + " centre line");
-    } catch (const Standard_Failure& e) {
-      tube.problem = "channel " + t.name + ": OpenCASCADE failed: " + e.GetMessageString();
-    } catch (const Error& e) {
-      tube.problem = "channel " + t.name + ": " + e.what();
+      axis_doc.add(solids.centre_line, t.name + " centre line");
     }
     if (!tube.problem.empty() || !bore.written) {
       if (tube.problem.empty()) tube.problem = "channel " + t.name + ": its bore cannot be swept";

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -62,18 +63,36 @@ std::vector<TubeViews> tube_views(const std::vector<ViewedTube>& tubes,
   const MutedMessenger muted;  // once, outside the threads: the messenger is process-wide
   const size_t nv = views.size();
   std::vector<TubeViews> out(tubes.size());
+  // The solid of each tube's OD, once per tube: it looks the same from outside, and without the
+  // bore's faces (all hidden, inside the wall) the removal has half the faces to compare.
+  std::vector<TopoDS_Shape> solids(tubes.size());
+  std::vector<std::string> made(tubes.size());
+  tbb::parallel_for(size_t(0), tubes.size(), [&](size_t i) {
+    try {
+      solids[i] =
+          make_tube_solids(tubes[i].path, tubes[i].od_mm, tubes[i].wall_mm, false, true).bore;
+    } catch (const Standard_Failure& e) {
+      made[i] = std::string("OpenCASCADE failed: ") + e.GetMessageString();
+    } catch (const Error& e) {
+      made[i] = e.what();
+    }
+  });
   std::vector<HiddenLineView> lines(tubes.size() * nv);
   std::vector<std::string> problems(tubes.size() * nv);
   tbb::parallel_for(size_t(0), lines.size(), [&](size_t job) {
-    const ViewedTube& t = tubes[job / nv];
+    const size_t i = job / nv;
     const ViewAxes& v = views[job % nv];
+    if (!made[i].empty()) {
+      problems[job] = made[i];
+      return;
+    }
     try {
-      // The solid of the tube's OD: it looks the same from outside, and without the bore's
-      // faces (all hidden, inside the wall) the removal has half the faces to compare.
-      const TubeSolids solids = make_tube_solids(t.path, t.od_mm, t.wall_mm, false, true);
-      encode_smoothness(solids.bore);
+      // Each view works on a copy of its own: the removal is not known to leave the shapes it
+      // reads untouched, and views run side by side.
+      const TopoDS_Shape solid = BRepBuilderAPI_Copy(solids[i], Standard_True).Shape();
+      encode_smoothness(solid);
       Handle(HLRBRep_Algo) algo = new HLRBRep_Algo;
-      algo->Add(solids.bore);
+      algo->Add(solid);
       const gp_Ax2 frame(gp_Pnt(0, 0, 0),
                          gp_Dir(v.toward_viewer.x(), v.toward_viewer.y(), v.toward_viewer.z()),
                          gp_Dir(v.right.x(), v.right.y(), v.right.z()));

@@ -53,6 +53,8 @@ target_compile_options(bending_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(bending_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(export_tests
+  export/report_page_test.cpp
+  export/mold_overview_test.cpp
   export/tube_drawing_test.cpp
   export/output_dir_test.cpp
   export/tables_test.cpp

@@ -697,6 +697,48 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     EXPECT_NE(sheet.find(">ISOMETRIC<"), std::string::npos) << id;
     EXPECT_TRUE(fs::exists(out / "drawings" / (id + "-2.svg"))) << id;
   }
+  // report.html in a real browser: Debian's headless Chromium reads it (its DOM holds the verdict,
+  // a row per channel and every picture inline) and renders it to a PNG.
+  {
+    ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "bash .ci/setup installs chromium";
+    const std::string flags =
+        " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync "
+        "--user-data-dir=" +
+        (scratch() / "chromium").string() + " ";
+    const std::string page = "file://" + fs::absolute(out / "report.html").string();
+    const fs::path dom = scratch() / "report_dom.html", png = scratch() / "report.png";
+    ASSERT_EQ(std::system(("timeout 120 /usr/bin/chromium" + flags + "--dump-dom " + page + " >" +
+                           dom.string() + " 2>/dev/null")
+                              .c_str()),
+              0);
+    const std::string html = slurp(dom);
+    EXPECT_NE(html.find("Every check passed"), std::string::npos);
+    size_t images = 0;
+    for (size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1))
+      ++images;
+    // The two maps, sheet 1 of each tube's drawing, the two overviews.
+    EXPECT_EQ(images, 2 + report["channels"].size() + 2);
+    for (const auto& c : report["channels"])
+      EXPECT_NE(html.find("<b>" + c["id"].get<std::string>() + "</b>"), std::string::npos);
+    ASSERT_EQ(std::system(("timeout 120 /usr/bin/chromium" + flags +
+                           "--hide-scrollbars --window-size=1280,2400 --screenshot=" +
+                           png.string() + " " + page + " >/dev/null 2>&1")
+                              .c_str()),
+              0);
+    const std::string shot = slurp(png);
+    ASSERT_GT(shot.size(), 50000u);  // a page of tables and pictures, not a blank one
+    EXPECT_EQ(shot.substr(1, 3), "PNG");
+  }
+  // One overview per mould half, with each of its tubes' ids.
+  for (const char* half : {"cavity", "core"}) {
+    const std::string overview = slurp(out / "drawings" / (std::string(half) + ".svg"));
+    for (const auto& c : report["channels"]) {
+      if (c["half"] != half) continue;
+      EXPECT_NE(overview.find(">" + c["id"].get<std::string>() + "<"), std::string::npos)
+          << half << " " << c["id"];
+    }
+  }
   const std::string axes = slurp(out / "axes.csv");
   EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
   EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -56,14 +58,16 @@ TEST(Ply, HeaderNamesTheSurfacesAndCountsEveryElement) {
                 std::to_string(nv) +
                 "\n"
                 "property double x\nproperty double y\nproperty double z\nproperty double bdm\n"
+                "property uchar red\nproperty uchar green\nproperty uchar blue\n"
                 "element face " +
                 std::to_string(nf) +
                 "\n"
                 "property list uchar int vertex_indices\nproperty int surface\n"
                 "property int region\n"
                 "end_header\n");
-  // 4 doubles per vertex; per face a count byte, three indices, surface and region.
-  EXPECT_EQ(ply.size(), header.size() + nv * 4 * 8 + nf * (1 + 5 * 4));
+  // 4 doubles and 3 colour bytes per vertex; per face a count byte, three indices, surface and
+  // region.
+  EXPECT_EQ(ply.size(), header.size() + nv * (4 * 8 + 3) + nf * (1 + 5 * 4));
 }
 
 TEST(Ply, BodyHoldsEachSurfacesPointsBdmAndRegionsInOrder) {
@@ -78,6 +82,18 @@ TEST(Ply, BodyHoldsEachSurfacesPointsBdmAndRegionsInOrder) {
       EXPECT_EQ(get<double>(ply, at), p.y());
       EXPECT_EQ(get<double>(ply, at), p.z());
       EXPECT_EQ(get<double>(ply, at), bdm[v.idx()]);
+      // viridis from the surface's smallest (dark purple #440154) to its largest (yellow
+      // #fde725) distance: a's grows with the vertex index, b's falls.
+      const std::uint8_t r = get<std::uint8_t>(ply, at), g = get<std::uint8_t>(ply, at),
+                         b = get<std::uint8_t>(ply, at);
+      const bool lowest = bdm[v.idx()] == *std::min_element(bdm.begin(), bdm.end());
+      const bool highest = bdm[v.idx()] == *std::max_element(bdm.begin(), bdm.end());
+      if (lowest) {
+        EXPECT_EQ((std::array<int, 3>{r, g, b}), (std::array<int, 3>{0x44, 0x01, 0x54}));
+      }
+      if (highest) {
+        EXPECT_EQ((std::array<int, 3>{r, g, b}), (std::array<int, 3>{0xfd, 0xe7, 0x25}));
+      }
     }
   }
   int base = 0, surface = 0;
