@@ -78,7 +78,8 @@ add_executable(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE spiralcool_step spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
   GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
 target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>")
+target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>"
+  SPIRALCOOL_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 add_dependencies(cli_tests spiralcool)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1215,3 +1215,42 @@ TEST(Cli, StepAndDrawingsFalseWriteNoCadFilesAndNoDrawings) {
   EXPECT_EQ(slurp(out / ".spiralcool-manifest").find("step"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "drawings"));
 }
+
+TEST(Cli, TheExampleJobFilesRunAsTheySay) {
+  const fs::path jobs = fs::path(SPIRALCOOL_EXAMPLES) / "jobs";
+  // The helmet's: the paper's case study I, every key written out, every check passing.
+  {
+    const fs::path out = scratch() / "example_helmet";
+    const Outcome r = run("run --job " + (jobs / "helmet.toml").string() + " --out " +
+                          out.string() + " --quiet");
+    EXPECT_EQ(r.status, 0) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(report["design"]["depth_mm"], 12.7);
+    EXPECT_EQ(report["inputs"]["bender"]["min_clr"], 36.0);
+  }
+  // The phone cover's, with its pin: written (a coverage check may fail: exit 1).
+  {
+    const fs::path out = scratch() / "example_phone";
+    const Outcome r = run("run --job " + (jobs / "phone-cover.toml").string() + " --out " +
+                          out.string() + " --quiet");
+    EXPECT_LE(r.status, 1) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(report["inputs"]["ejector_pin"].size(), 1u);
+    EXPECT_EQ(report["inputs"]["tube"]["od"], 10.0);
+  }
+  // The STEP part's, beside a STEP file of that name.
+  {
+    const fs::path dir = scratch() / "example_step";
+    fs::create_directories(dir);
+    fs::copy_file(jobs / "step-part.toml", dir / "step-part.toml",
+                  fs::copy_options::overwrite_existing);
+    ASSERT_TRUE(fixtures::write_box_step((dir / "my_part.step").string(), 160, 110, 40));
+    const fs::path out = dir / "out";
+    const Outcome r = run("run --job " + (dir / "step-part.toml").string() + " --out " +
+                          out.string() + " --quiet");
+    EXPECT_LE(r.status, 1) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_NE(report["part"]["source"].get<std::string>().find("my_part.step"), std::string::npos);
+    EXPECT_TRUE(fs::exists(out / "tubes.step"));
+  }
+}
