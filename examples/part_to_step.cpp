@@ -26,9 +26,9 @@ int main(int argc, char** argv) try {
   const std::filesystem::path out = argc > 2 ? argv[2] : "example_out";
 
   // 1. The part: a STEP or mesh file, else the embedded helmet.
-  Mesh part = source == "helmet"         ? make_embedded_part("helmet")
-              : is_step_path(source)     ? read_step_part(source).mesh
-                                         : read_mesh(source).mesh;
+  Mesh part = source == "helmet"     ? make_embedded_part("helmet")
+              : is_step_path(source) ? read_step_part(source).mesh
+                                     : read_mesh(source).mesh;
 
   // 2. Design rules, offset, mould halves, boundary distance, decomposition and spirals: ABS in
   //    P20, a 2.5 mm wall, a 20 s cycle, l_m = 12.7 and W = 20 as in the paper, 12 × 1 tube.
@@ -44,7 +44,7 @@ int main(int argc, char** argv) try {
   o.rules.depth_mm = 12.7;
   o.rules.pitch_mm = 20;
   o.surface.spiral.bend_radius_mm = bend_radius_mm(tube);  // no turn tighter than the bender
-  o.surface.min_turn_gap_mm = tube.od_mm + 3;               // 3 mm of steel between turns
+  o.surface.min_turn_gap_mm = tube.od_mm + 3;              // 3 mm of steel between turns
   o.tube_radius_mm = 0.5 * tube.od_mm;
   const PartDesign d = design_part(part, o);
 

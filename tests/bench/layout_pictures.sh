@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layout of every embedded part as pictures: runs `spiralcool run PART` (default job) and
 # renders its maps (maps/<surface>.svg: top and side view, boundary distance, regions, channels,
-# standoff) to PNG in docs/images/layouts/. Needs rsvg-convert (Debian librsvg2-bin).
+# standoff) to PNG in docs/images/layouts/, and the helmet's drawings to docs/images/drawings/.
+# Needs rsvg-convert (Debian librsvg2-bin).
 #   tests/bench/layout_pictures.sh [BUILD_DIR] [PART ...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -25,3 +26,12 @@ for part in "${parts[@]}"; do
     echo "$out/$part-$name.png"
   done
 done
+# The helmet's shop drawing of its core tube and its core overview, for docs/drawings.md and
+# docs/guide.md.
+if [ -d "$work/helmet/drawings" ]; then
+  mkdir -p docs/images/drawings
+  for name in core-1 core-1-2 core; do
+    rsvg-convert -w 1800 "$work/helmet/drawings/$name.svg" -o "docs/images/drawings/helmet-$name.png"
+    echo "docs/images/drawings/helmet-$name.png"
+  done
+fi

@@ -1221,8 +1221,8 @@ TEST(Cli, TheExampleJobFilesRunAsTheySay) {
   // The helmet's: the paper's case study I, every key written out, every check passing.
   {
     const fs::path out = scratch() / "example_helmet";
-    const Outcome r = run("run --job " + (jobs / "helmet.toml").string() + " --out " +
-                          out.string() + " --quiet");
+    const Outcome r =
+        run("run --job " + (jobs / "helmet.toml").string() + " --out " + out.string() + " --quiet");
     EXPECT_EQ(r.status, 0) << r.err;
     const auto report = nlohmann::json::parse(slurp(out / "report.json"));
     EXPECT_EQ(report["design"]["depth_mm"], 12.7);
