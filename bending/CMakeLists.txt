@@ -1,6 +1,8 @@
 add_library(spiralcool_bending STATIC
   tube_path.h
   tube_path.cpp
+  flow.h
+  flow.cpp
   arc_fit.h
   arc_fit.cpp
   rotary_fit.h

@@ -12,6 +12,7 @@
 
 #include "bending/arc_fit.h"
 #include "bending/channel_tubes.h"
+#include "bending/flow.h"
 #include "bending/legs.h"
 #include "bending/tube_design.h"
 #include "bending/tube_suggestion.h"
@@ -669,6 +670,53 @@ std::vector<std::string> write_overviews(const StagedDirectory& out, const Job& 
   return written;
 }
 
+/// Each tube's coolant flow (bending/flow.h), `channel(i)` for i < n, and its `coolant_turbulent`
+/// check: Re against the curved-pipe critical number at the tightest turn of its coil (Schmidt),
+/// at least 4000.
+template <class Channel>
+std::vector<FlowResult> coolant_flows(const Job& job, size_t n, Channel channel) {
+  FlowOptions fo;
+  fo.flow_lpm = job.flow_lpm;
+  fo.target_reynolds = job.target_reynolds;
+  fo.coolant_temp_c = job.coolant_temp_c;
+  fo.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
+  std::vector<FlowResult> flows;
+  for (size_t i = 0; i < n; ++i) {
+    const CadChannel c = channel(i);
+    FlowResult r;
+    try {
+      r = tube_flow(c.tube.fit.path, fo);
+    } catch (const InputError& e) {
+      throw InputError(std::string("[process] ") + e.what());
+    }
+    c.tube.checks.push_back(
+        Check::at_least("coolant_turbulent", r.reynolds, std::max(r.critical_reynolds, 4000.0))
+            .on(c.id));
+    flows.push_back(std::move(r));
+  }
+  return flows;
+}
+
+/// A channel's `flow` block in report.json.
+nlohmann::json flow_json(const FlowResult& r, double water_temp_c) {
+  return {{"water_temp_c", water_temp_c},
+          {"flow_lpm", r.flow_lpm},
+          {"velocity_m_s", r.velocity_m_s},
+          {"reynolds", r.reynolds},
+          {"critical_reynolds_curved", r.critical_reynolds},
+          {"turbulent_curved", r.turbulent_curved},
+          {"turbulent_straight", r.turbulent_straight},
+          {"regime", r.regime},
+          {"friction_straight", r.straight_friction},
+          {"pressure_drop_kpa", r.pressure_drop_kpa},
+          {"straight_kpa", r.straight_kpa},
+          {"coil_kpa", r.coil_kpa},
+          {"bends_kpa", r.bends_kpa},
+          {"discrete_bends", r.discrete_bends},
+          {"coil_mm", r.coil_mm},
+          {"tightest_curvature_ratio", r.tightest_delta}};
+}
+
 /// report.json's `step`: the files written and, per channel, its solids' volumes.
 nlohmann::json step_json(const StepExportResult& r) {
   nlohmann::json j;
@@ -716,7 +764,8 @@ std::vector<PageFile> page_files(const StagedDirectory& out) {
 void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart& part,
                    const PartDesign& d, const Tubes& tubes,
                    const std::optional<TubeSuggestion>& suggestion,
-                   const std::optional<StepExportResult>& step, Stopwatch& clock) {
+                   const std::optional<StepExportResult>& step,
+                   const std::vector<FlowResult>& flows, Stopwatch& clock) {
   for (size_t i = 0; i < tubes.designs.size(); ++i)
     write_tube_tables(out, d.channels[i].id, tubes.designs[i]);
   std::vector<PlySurface> ply;
@@ -746,6 +795,8 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
                                       tube_options(job), tubes.routes, clock.ms());
   if (suggestion) report["tube_suggestion"] = tube_suggestion_json(*suggestion);
   if (step) report["step"] = step_json(*step);
+  for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)
+    report["channels"][i]["flow"] = flow_json(flows[i], job.coolant_temp_c);
   write_file(out.file("report.json"), report.dump(2) + "\n");
   write_file(out.file("report.html"), report_html(report, page_files(out)));
 }
@@ -789,6 +840,10 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.lap("tubes");
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
+  const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), [&](size_t i) {
+    return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+  });
+  clock.lap("flow");
 
   const std::optional<TubeSuggestion> suggestion =
       tube_suggestion(job, part, design, options, console);
@@ -818,7 +873,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     clock.lap("drawings");
   }
 
-  write_outputs(out, job, part, design, tubes, suggestion, step, clock);
+  write_outputs(out, job, part, design, tubes, suggestion, step, flows, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
   return failed_checks(console, design, tubes);
@@ -921,7 +976,12 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
           return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
         },
         console);
+  const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), [&](size_t i) {
+    return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
+  });
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
+  for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)
+    report["channels"][i]["flow"] = flow_json(flows[i], job.coolant_temp_c);
   if (step) report["step"] = step_json(*step);
   write_file(out.file("report.json"), report.dump(2) + "\n");
   out.commit();

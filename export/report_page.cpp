@@ -166,7 +166,7 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
   h += "<h2>Channels</h2>\n<table>\n<tr><th class=\"l\">channel</th><th class=\"l\">half</th>"
        "<th>axis length</th><th>turns</th><th>bends</th><th>cut length</th><th>min CLR</th>"
        "<th>max deviation</th><th>bends / m</th><th>largest standoff</th><th>spacing within "
-       "W ± 10 %</th><th class=\"l\">files</th></tr>\n";
+       "W ± 10 %</th><th>Re</th><th>pressure drop</th><th class=\"l\">files</th></tr>\n";
   for (const json& c : channels) {
     const json& t = c.value("tube", json::object());
     const json& st = c.value("standoff", json::object());
@@ -181,7 +181,9 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
          (c.contains("spacing_within_tolerance")
               ? percent(c["spacing_within_tolerance"].get<double>())
               : "–") +
-         "</td><td class=\"l\"><a href=\"drawings/" + esc(id) +
+         "</td><td>" + num(c.value("flow", json::object()), "reynolds", 0) + "</td><td>" +
+         num(c.value("flow", json::object()), "pressure_drop_kpa", 1) +
+         " kPa</td><td class=\"l\"><a href=\"drawings/" + esc(id) +
          ".svg\">drawing</a> · <a href=\"tube_" + esc(id) + "_lra.csv\">LRA</a> · <a href=\"tube_" +
          esc(id) + "_machine.csv\">machine</a></td></tr>\n";
   }

@@ -689,6 +689,23 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     }
   }
   EXPECT_EQ(report["step"]["files"].size(), 4u);
+  // The coolant: 6 L/min of water at 25 °C (ν = 0.8927 mm²/s) through the 10 mm bore gives
+  // Re = 4Q/(π d ν) = 14 263, above Schmidt's curved-pipe critical number at a 36 mm turn
+  // (10 436): turbulent; a pressure drop that grows with the tube's length.
+  for (const auto& c : report["channels"]) {
+    const auto& flow = c["flow"];
+    EXPECT_NEAR(flow["reynolds"].get<double>(), 4 * 1e-4 / (3.14159265358979 * 0.01 * 0.8927e-6),
+                40.0)
+        << c["id"];
+    EXPECT_NEAR(flow["critical_reynolds_curved"].get<double>(), 10436, 10) << c["id"];
+    EXPECT_TRUE(flow["turbulent_curved"].get<bool>()) << c["id"];
+    EXPECT_GT(flow["pressure_drop_kpa"].get<double>(),
+              1.0 * c["tube"]["cut_length_mm"].get<double>() * 1e-3)
+        << c["id"];
+  }
+  int turbulence_checks = 0;
+  for (const auto& c : report["checks"]) turbulence_checks += c["name"] == "coolant_turbulent";
+  EXPECT_EQ(turbulence_checks, static_cast<int>(report["channels"].size()));
   // A shop drawing per tube, its views and its tables' sheets.
   for (const auto& c : report["channels"]) {
     const std::string id = c["id"];

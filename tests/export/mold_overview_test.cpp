@@ -6,18 +6,10 @@
 
 #include "core/samples/shapes.h"
 #include "export/export_error.h"
+#include "tests/export/occurrences.h"
 
 using namespace spiralcool;
-
-namespace {
-
-size_t count(const std::string& s, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-  return n;
-}
-
-}  // namespace
+using spiralcool::testing::occurrences;
 
 TEST(MoldOverview, ShowsTheBlockPartTubesPinsAndKeepOuts) {
   const Mesh part = make_hemisphere(100.0, {4.0, 0.3, 5});
@@ -49,8 +41,8 @@ TEST(MoldOverview, ShowsTheBlockPartTubesPinsAndKeepOuts) {
   EXPECT_NE(s.find(">1:2<"), std::string::npos);
   EXPECT_NE(s.find("class=\"bl\""), std::string::npos);
   // The hemisphere seen from below: its rim, one outline; the disk's edge.
-  EXPECT_GE(count(s, "class=\"po\""), 1u);
-  EXPECT_GE(count(s, "class=\"ws\""), 1u);
+  EXPECT_GE(occurrences(s, "class=\"po\""), 1u);
+  EXPECT_GE(occurrences(s, "class=\"ws\""), 1u);
   // The tube drawn 12 mm wide at 1:2, its id at its inlet; the pin 8 mm and its clearance 14 mm
   // across; the box a rectangle 20 × 40 at 1:2.
   EXPECT_NE(s.find("stroke-width=\"6.00\""), std::string::npos);

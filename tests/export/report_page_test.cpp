@@ -23,7 +23,8 @@ json small_report() {
                                  {"half", "cavity"},
                                  {"axis_length_mm", 1234.5},
                                  {"turns", 4},
-                                 {"tube", {{"bends", 40}, {"cut_length_mm", 1300.25}}}}})},
+                                 {"tube", {{"bends", 40}, {"cut_length_mm", 1300.25}}},
+                                 {"flow", {{"reynolds", 14263.4}, {"pressure_drop_kpa", 3.64}}}}})},
       {"checks", json::array({{{"name", "coverage"},
                                {"surface", "cavity"},
                                {"value", 0.9},
@@ -69,6 +70,7 @@ TEST(ReportPage, SaysWhatFailedFirstAndInlinesThePictures) {
   EXPECT_NE(h.find("box&lt;1&gt;.stl"), std::string::npos);
   EXPECT_NE(h.find("1300.2 mm"), std::string::npos);
   EXPECT_NE(h.find("90.0 %"), std::string::npos);
+  EXPECT_NE(h.find("<td>14263</td><td>3.6 kPa</td>"), std::string::npos);
   // The map and sheet 1 of the drawing inline; the table sheet only linked.
   EXPECT_NE(h.find("data:image/svg+xml;base64," + base64(map)), std::string::npos);
   EXPECT_NE(h.find(base64("<svg>views</svg>")), std::string::npos);

@@ -6,8 +6,10 @@
 #include <regex>
 
 #include "export/export_error.h"
+#include "tests/export/occurrences.h"
 
 using namespace spiralcool;
+using spiralcool::testing::occurrences;
 
 namespace {
 
@@ -49,12 +51,6 @@ TubeDrawing square_wave(size_t bends) {
   return d;
 }
 
-size_t count(const std::string& s, const std::string& what) {
-  size_t n = 0;
-  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-  return n;
-}
-
 }  // namespace
 
 TEST(TubeDrawing, TheViewsAreFirstAngleFrontSideTopIsometric) {
@@ -89,7 +85,7 @@ TEST(TubeDrawing, SheetOneHasTheViewsDimensionsDataAndTitleBlock) {
   EXPECT_NE(s.find(">300.0</text>"), std::string::npos);
   EXPECT_NE(s.find(">100.0</text>"), std::string::npos);
   // Every bend numbered on the top view: 1 … 5.
-  EXPECT_EQ(count(s, "class=\"bn\""), 5u);
+  EXPECT_EQ(occurrences(s, "class=\"bn\""), 5u);
   // Title block and data.
   for (const char* t : {">helmet<", ">core-1<", ">job.toml<", ">SpiralCool 9.9.9<", "1 / 2  A3",
                         ">freeform<", ">Cu-DHP R220<", "first angle"})
@@ -107,7 +103,7 @@ TEST(TubeDrawing, TheTableSheetsHoldEveryRowOfTheLraAndMachineTables) {
   ASSERT_GE(sheets.size(), 3u);
   size_t rows = 0;
   for (size_t k = 1; k < sheets.size(); ++k) {
-    rows += count(sheets[k], "<text class=\"tab\"") / 8;
+    rows += occurrences(sheets[k], "<text class=\"tab\"") / 8;
     EXPECT_NE(sheets[k].find(std::to_string(k + 1) + " / " + std::to_string(sheets.size())),
               std::string::npos);
   }
@@ -116,7 +112,7 @@ TEST(TubeDrawing, TheTableSheetsHoldEveryRowOfTheLraAndMachineTables) {
   EXPECT_NE(sheets.back().find(">200<"), std::string::npos);
   EXPECT_NE(sheets.back().find(">90.00<"), std::string::npos);
   // With more bends than labels, every k-th is numbered on the view, and the last.
-  const size_t labels = count(sheets[0], "class=\"bn\"");
+  const size_t labels = occurrences(sheets[0], "class=\"bn\"");
   EXPECT_LE(labels, 49u);
   EXPECT_GE(labels, 40u);
   EXPECT_NE(sheets[0].find(">200</text>"), std::string::npos);
