@@ -3,6 +3,8 @@ add_library(spiralcool_bending STATIC
   tube_path.cpp
   flow.h
   flow.cpp
+  tube_clearance.h
+  tube_clearance.cpp
   arc_fit.h
   arc_fit.cpp
   rotary_fit.h
