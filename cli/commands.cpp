@@ -14,6 +14,7 @@
 #include "bending/channel_tubes.h"
 #include "bending/flow.h"
 #include "bending/legs.h"
+#include "bending/tube_clearance.h"
 #include "bending/tube_design.h"
 #include "bending/tube_suggestion.h"
 #include "cli/console.h"
@@ -697,6 +698,61 @@ std::vector<FlowResult> coolant_flows(const Job& job, size_t n, Channel channel)
   return flows;
 }
 
+/// The tubes' clearances as built (bending/tube_clearance.h): to the part, to each pin and
+/// keep-out (one check per zone), to each other and to their own turns. Each check goes to the
+/// tube it concerns.
+template <class Channel>
+void tube_clearance_checks(const Job& job, const Mesh* part, const std::vector<KeepOut>& zones,
+                           size_t n, Channel channel) {
+  TubeClearanceOptions o;
+  o.od_mm = job.tube_od_mm;
+  o.min_tube_gap_mm = job.min_tube_gap_mm;
+  o.min_steel_mm = job.min_steel_mm;
+  o.part = part;
+  o.zones = zones;
+  std::vector<ClearanceTube> tubes;
+  for (size_t i = 0; i < n; ++i) tubes.push_back({channel(i).id, channel(i).tube.fit.path});
+  for (Check& c : tube_clearances(tubes, o))
+    for (size_t i = 0; i < n; ++i)
+      if (channel(i).id == c.channel) {
+        channel(i).tube.checks.push_back(std::move(c));
+        break;
+      }
+}
+
+/// The summary `run` and `bend` print on stdout, a row per channel: cut length, bends, Re,
+/// pressure drop, and its worst clearance (the one with the least margin over its limit) with
+/// what it is to. The failed checks follow on stderr.
+template <class Channel>
+std::string channel_summary(size_t n, Channel channel, const std::vector<FlowResult>& flows) {
+  auto pad = [](std::string s, size_t w) {
+    if (s.size() < w) s.append(w - s.size(), ' ');
+    return s + " ";
+  };
+  std::string out = pad("channel", 10) + pad("cut length", 12) + pad("bends", 6) + pad("Re", 7) +
+                    pad("pressure drop", 14) + "worst clearance\n";
+  for (size_t i = 0; i < n; ++i) {
+    const CadChannel c = channel(i);
+    const Check* worst = nullptr;
+    for (const Check& k : c.tube.checks) {
+      const bool clearance = k.name == "tube_part_steel" || k.name == "tube_gap" ||
+                             k.name.rfind("ejector_pin", 0) == 0 ||
+                             k.name.rfind("keep_out", 0) == 0;
+      if (clearance && (!worst || k.value - k.limit < worst->value - worst->limit)) worst = &k;
+    }
+    out +=
+        pad(c.id, 10) + pad(short_number(c.tube.fit.lra.cut_length_mm, 5) + " mm", 12) +
+        pad(std::to_string(c.tube.fit.path.bends()), 6) +
+        pad(i < flows.size() ? short_number(std::round(flows[i].reynolds), 6) : "-", 7) +
+        pad(i < flows.size() ? short_number(flows[i].pressure_drop_kpa, 3) + " kPa" : "-", 14) +
+        (worst ? short_number(worst->value, 3) + " mm to " + (worst->to.empty() ? "?" : worst->to) +
+                     " (" + worst->name + (worst->pass ? "" : ", FAILS") + ")"
+               : std::string("-")) +
+        "\n";
+  }
+  return out;
+}
+
 /// A channel's `flow` block in report.json.
 nlohmann::json flow_json(const FlowResult& r, double water_temp_c) {
   return {{"water_temp_c", water_temp_c},
@@ -840,6 +896,10 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.lap("tubes");
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
+  tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), [&](size_t i) {
+    return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+  });
+  clock.lap("clearances");
   const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), [&](size_t i) {
     return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
   });
@@ -876,6 +936,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   write_outputs(out, job, part, design, tubes, suggestion, step, flows, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
+  console.summary(channel_summary(
+      tubes.designs.size(),
+      [&](size_t i) {
+        return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+      },
+      flows));
   return failed_checks(console, design, tubes);
 }
 
@@ -976,6 +1042,9 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
           return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
         },
         console);
+  tube_clearance_checks(job, nullptr, {}, bent.size(), [&](size_t i) {
+    return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
+  });
   const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), [&](size_t i) {
     return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
   });
@@ -986,6 +1055,12 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
   write_file(out.file("report.json"), report.dump(2) + "\n");
   out.commit();
   console.progress("wrote " + f.out);
+  console.summary(channel_summary(
+      bent.size(),
+      [&](size_t i) {
+        return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
+      },
+      flows));
   bool pass = true;
   for (const BentChannel& c : bent) {
     console.failed(c.tube, c.id);

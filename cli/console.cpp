@@ -22,6 +22,10 @@ void Console::suggestion(const std::string& what) const {
   if (!quiet_) std::cerr << "suggestion: " << what << "\n";
 }
 
+void Console::summary(const std::string& text) const {
+  if (!quiet_) std::cout << text << std::flush;
+}
+
 void Console::failed(const Check& c, const std::string& surface) const {
   if (quiet_ || c.pass) return;
   const bool at_least = c.compare == Compare::kAtLeast;

@@ -22,6 +22,8 @@ class Console {
   /// "spiralcool: check NAME [on SURFACE] [(channel C)] failed: VALUE < LIMIT", unless quiet or
   /// the check passed. `surface` is empty for a bare surface or a tube.
   void failed(const Check& check, const std::string& surface = "") const;
+  /// `text` on stdout, unless quiet: the run's summary table.
+  void summary(const std::string& text) const;
   /// The tube's failed checks, once per limit: a check at one place is in the report only.
   void failed(const TubeDesign& tube, const std::string& channel) const;
 

@@ -703,6 +703,17 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
               1.0 * c["tube"]["cut_length_mm"].get<double>() * 1e-3)
         << c["id"];
   }
+  // The summary on stdout: a row per channel with its cut length, Re, pressure drop and worst
+  // clearance and what it is to.
+  EXPECT_EQ(r.out.rfind("channel    cut length", 0), 0u) << r.out;
+  for (const auto& c : report["channels"]) {
+    const std::string id = c["id"];
+    const size_t row = r.out.find("\n" + id + " ");
+    ASSERT_NE(row, std::string::npos) << id << " in\n" << r.out;
+    const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+    EXPECT_NE(line.find(" mm to "), std::string::npos) << line;
+    EXPECT_NE(line.find("14265"), std::string::npos) << line;
+  }
   int turbulence_checks = 0;
   for (const auto& c : report["checks"]) turbulence_checks += c["name"] == "coolant_turbulent";
   EXPECT_EQ(turbulence_checks, static_cast<int>(report["channels"].size()));
@@ -1270,4 +1281,37 @@ TEST(Cli, TheExampleJobFilesRunAsTheySay) {
     EXPECT_NE(report["part"]["source"].get<std::string>().find("my_part.step"), std::string::npos);
     EXPECT_TRUE(fs::exists(out / "tubes.step"));
   }
+}
+
+TEST(Cli, EveryPinsMarginToTheBuiltTubesIsReported) {
+  // Two pins through the helmet's core: each gets a check of its own, named after it, with the
+  // nearest tube wall's distance, where, and the tube, whether it passes or not.
+  const fs::path job = scratch() / "two_pins.toml";
+  write_text(job,
+             "[part]\nbuiltin = \"helmet\"\n[output]\nsuggest_tube = false\nstep = false\n"
+             "drawings = false\n[[ejector_pin]]\nat = [30, 20, 148]\ndiameter = 6\n"
+             "[[ejector_pin]]\nat = [-40, -10, 146]\ndiameter = 8\n");
+  const fs::path out = scratch() / "two_pins";
+  const Outcome r = run("run --job " + job.string() + " --out " + out.string() + " --quiet");
+  ASSERT_LE(r.status, 1) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  for (const char* pin : {"ejector_pin_1", "ejector_pin_2"}) {
+    int found = 0;
+    for (const auto& c : report["checks"]) {
+      if (c["name"] != pin) continue;
+      ++found;
+      EXPECT_EQ(c["limit"], 3.0) << pin;
+      EXPECT_TRUE(c.contains("at")) << pin;
+      EXPECT_EQ(c["to"], std::string("ejector pin ") + pin[12]) << pin;
+      EXPECT_FALSE(c["channel"].get<std::string>().empty()) << pin;
+    }
+    EXPECT_EQ(found, 1) << pin;
+  }
+  // And every tube's steel to the part and gap to the others.
+  for (const auto& ch : report["channels"])
+    for (const char* name : {"tube_part_steel", "tube_gap"}) {
+      int found = 0;
+      for (const auto& c : report["checks"]) found += c["name"] == name && c["channel"] == ch["id"];
+      EXPECT_EQ(found, 1) << name << " " << ch["id"];
+    }
 }
