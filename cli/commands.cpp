@@ -894,15 +894,15 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   Tubes tubes =
       channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
   clock.lap("tubes");
+  // Each channel as the checks and the CAD exports take it.
+  const auto channel = [&](size_t i) {
+    return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
+  };
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
-  tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), [&](size_t i) {
-    return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
-  });
+  tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), channel);
   clock.lap("clearances");
-  const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), [&](size_t i) {
-    return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
-  });
+  const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), channel);
   clock.lap("flow");
 
   const std::optional<TubeSuggestion> suggestion =
@@ -911,22 +911,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
 
   std::optional<StepExportResult> step;
   if (job.step) {
-    step = write_step_outputs(
-        out, job, part.source, tubes.designs.size(),
-        [&](size_t i) {
-          return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
-        },
-        console);
+    step = write_step_outputs(out, job, part.source, tubes.designs.size(), channel, console);
     clock.lap("step");
   }
   std::vector<std::string> drawings;
   if (job.drawings) {
-    drawings = write_drawings(
-        out, job, part.source, f.job, tubes.designs.size(),
-        [&](size_t i) {
-          return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
-        },
-        console);
+    drawings = write_drawings(out, job, part.source, f.job, tubes.designs.size(), channel, console);
     const std::vector<std::string> overviews =
         write_overviews(out, job, part, design, tubes, options);
     drawings.insert(drawings.end(), overviews.begin(), overviews.end());
@@ -936,12 +926,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   write_outputs(out, job, part, design, tubes, suggestion, step, flows, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
-  console.summary(channel_summary(
-      tubes.designs.size(),
-      [&](size_t i) {
-        return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
-      },
-      flows));
+  console.summary(channel_summary(tubes.designs.size(), channel, flows));
   return failed_checks(console, design, tubes);
 }
 
@@ -1027,27 +1012,14 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     }
     write_tube_tables(out, id, bent.back().tube);
   }
+  const auto channel = [&](size_t i) {
+    return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
+  };
   std::optional<StepExportResult> step;
-  if (job.step)
-    step = write_step_outputs(
-        out, job, f.axes, bent.size(),
-        [&](size_t i) {
-          return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
-        },
-        console);
-  if (job.drawings)
-    write_drawings(
-        out, job, f.axes, f.job, bent.size(),
-        [&](size_t i) {
-          return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
-        },
-        console);
-  tube_clearance_checks(job, nullptr, {}, bent.size(), [&](size_t i) {
-    return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
-  });
-  const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), [&](size_t i) {
-    return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
-  });
+  if (job.step) step = write_step_outputs(out, job, f.axes, bent.size(), channel, console);
+  if (job.drawings) write_drawings(out, job, f.axes, f.job, bent.size(), channel, console);
+  tube_clearance_checks(job, nullptr, {}, bent.size(), channel);
+  const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), channel);
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
   for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)
     report["channels"][i]["flow"] = flow_json(flows[i], job.coolant_temp_c);
@@ -1055,12 +1027,7 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
   write_file(out.file("report.json"), report.dump(2) + "\n");
   out.commit();
   console.progress("wrote " + f.out);
-  console.summary(channel_summary(
-      bent.size(),
-      [&](size_t i) {
-        return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
-      },
-      flows));
+  console.summary(channel_summary(bent.size(), channel, flows));
   bool pass = true;
   for (const BentChannel& c : bent) {
     console.failed(c.tube, c.id);
