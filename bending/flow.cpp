@@ -149,7 +149,8 @@ FlowResult tube_flow(const TubePath& path, const FlowOptions& o) {
   // straight tube's.
   r.critical_reynolds = critical_reynolds_curved(coil_tightest);
   r.turbulent_straight = r.reynolds >= kTurbulentRe;
-  r.turbulent_curved = r.reynolds > std::max(r.critical_reynolds, kTurbulentRe);
+  r.turbulence_limit = std::max(r.critical_reynolds, kTurbulentRe);
+  r.turbulent_curved = r.reynolds >= r.turbulence_limit;
   const std::string re = "Re " + round_number(r.reynolds);
   if (coil_tightest == 0)
     r.regime = r.turbulent_straight ? "turbulent: " + re + " >= 4000 (no coil)"

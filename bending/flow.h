@@ -65,8 +65,11 @@ struct FlowResult {
   double tightest_delta = 0;        ///< largest curvature ratio d/(2R) along the tube
   double critical_reynolds = 2300;  ///< Schmidt's, at the tightest curvature
   bool turbulent_straight = false;  ///< Re ≥ 4000
-  bool turbulent_curved = false;    ///< Re above Schmidt's critical number at the tightest arc
-  std::string regime;               ///< one line for the report
+  /// Re the flow must reach to be turbulent: Schmidt's critical number at the coil's tightest
+  /// arc, and at least 4000 (a straight tube's).
+  double turbulence_limit = 4000;
+  bool turbulent_curved = false;  ///< Re ≥ turbulence_limit
+  std::string regime;             ///< one line for the report
 };
 
 /// The flow through one tube. \throw InputError for a bore ≤ 0, a flow ≤ 0, or a temperature

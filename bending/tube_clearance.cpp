@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <memory>
 
 #include "bending/arc_fit.h"
+#include "core/geometry.h"
 #include "core/mesh/closest_point.h"
 
 namespace spiralcool {
@@ -18,36 +19,6 @@ struct Sample {
   Vec3 p;
   int tube;
   double s;  ///< arc length along its tube (mm)
-};
-
-/// A uniform grid of samples: a query looks at the 27 cells round its own.
-class SampleGrid {
- public:
-  SampleGrid(const std::vector<Sample>& samples, double cell) : samples_(samples), cell_(cell) {
-    for (size_t i = 0; i < samples.size(); ++i) cells_[key(samples[i].p)].push_back(i);
-  }
-  template <class Visit>
-  void near(const Vec3& p, Visit visit) const {
-    const long cx = coord(p.x()), cy = coord(p.y()), cz = coord(p.z());
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(pack(cx + dx, cy + dy, cz + dz));
-          if (it == cells_.end()) continue;
-          for (size_t i : it->second) visit(samples_[i]);
-        }
-  }
-
- private:
-  long coord(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static long long pack(long x, long y, long z) {
-    return ((static_cast<long long>(x) & 0x1FFFFF) << 42) |
-           ((static_cast<long long>(y) & 0x1FFFFF) << 21) | (static_cast<long long>(z) & 0x1FFFFF);
-  }
-  long long key(const Vec3& p) const { return pack(coord(p.x()), coord(p.y()), coord(p.z())); }
-  const std::vector<Sample>& samples_;
-  double cell_;
-  std::unordered_map<long long, std::vector<size_t>> cells_;
 };
 
 }  // namespace
@@ -75,15 +46,16 @@ std::vector<Check> tube_clearances(const std::vector<ClearanceTube>& tubes,
 
   // The part: each sample's wall distance.
   if (o.part) {
-    const ClosestPointQuery part(*o.part);
+    std::unique_ptr<ClosestPointQuery> own;
+    const ClosestPointQuery* part = o.part_query;
+    if (!part) part = (own = std::make_unique<ClosestPointQuery>(*o.part)).get();
     for (size_t t = 0; t < tubes.size(); ++t) {
       double best = kInf;
       Vec3 at = Vec3::Zero();
       for (const Vec3& p : lines[t]) {
-        const double d = part.closest(p).distance - r;
+        const double d = part->closest(p).distance - r;
         if (d < best) best = d, at = p;
       }
-      if (lines[t].empty()) continue;
       checks.push_back(Check::at_least("tube_part_steel", best, o.min_steel_mm, 1e-9)
                            .on(tubes[t].id)
                            .near(at, "part"));
@@ -112,15 +84,20 @@ std::vector<Check> tube_clearances(const std::vector<ClearanceTube>& tubes,
   const double limit = o.od_mm + o.min_tube_gap_mm;
   const double reach = limit + 2 * o.sample_mm;  // anything nearer is looked at exactly
   const double own_window = 2 * limit + 2 * o.sample_mm;
-  const SampleGrid grid(samples, reach);
+  CellGrid grid(reach);
+  for (size_t i = 0; i < samples.size(); ++i) grid.insert(samples[i].p, i);
   std::vector<double> best(tubes.size(), kInf);
   std::vector<Vec3> at(tubes.size(), Vec3::Zero());
   std::vector<int> with(tubes.size(), -1);
   for (const Sample& a : samples)
-    grid.near(a.p, [&](const Sample& b) {
-      if (b.tube == a.tube && std::abs(b.s - a.s) < own_window) return;
-      const double d = (a.p - b.p).norm() - o.od_mm;
-      if (d < best[a.tube]) best[a.tube] = d, at[a.tube] = a.p, with[a.tube] = b.tube;
+    grid.visit_near(a.p, [&](const std::vector<size_t>& cell) {
+      for (size_t j : cell) {
+        const Sample& b = samples[j];
+        if (b.tube == a.tube && std::abs(b.s - a.s) < own_window) continue;
+        const double d = (a.p - b.p).norm() - o.od_mm;
+        if (d < best[a.tube]) best[a.tube] = d, at[a.tube] = a.p, with[a.tube] = b.tube;
+      }
+      return false;
     });
   for (size_t t = 0; t < tubes.size(); ++t) {
     // Nothing within reach: the gap is at least what the grid looked at.

@@ -3,14 +3,15 @@
 /// Clearances of the tubes as built: their outer walls along the exact straights and arcs, legs
 /// included, against the part, each keep-out zone, each other and themselves (a spiral's
 /// neighbouring turns). Every measure is a check with its place, and every zone gets its own
-/// check, passing or not, so that a designer sees each pin's margin. A spatial grid of the tubes'
-/// samples keeps it near n log n: no pair loop over all samples.
+/// check, passing or not, so that a designer sees each pin's margin. A grid of the tubes' samples
+/// (CellGrid) keeps it linear in the tubes' length: no pair loop over all samples.
 
 #include <string>
 #include <vector>
 
 #include "bending/tube_path.h"
 #include "core/check.h"
+#include "core/mesh/closest_point.h"
 #include "core/mesh/mesh.h"
 #include "core/mold/keep_outs.h"
 
@@ -27,6 +28,8 @@ struct TubeClearanceOptions {
   double min_steel_mm = 3;     ///< wall to part
   double sample_mm = 1.0;      ///< spacing of the centre-line samples
   const Mesh* part = nullptr;  ///< none: no part check
+  /// A closest-point query of `part` already built (the legs' one), else one is built here.
+  const ClosestPointQuery* part_query = nullptr;
   std::vector<KeepOut> zones;  ///< ejector pins and keep-outs
 };
 

@@ -691,8 +691,7 @@ std::vector<FlowResult> coolant_flows(const Job& job, size_t n, Channel channel)
       throw InputError(std::string("[process] ") + e.what());
     }
     c.tube.checks.push_back(
-        Check::at_least("coolant_turbulent", r.reynolds, std::max(r.critical_reynolds, 4000.0))
-            .on(c.id));
+        Check::at_least("coolant_turbulent", r.reynolds, r.turbulence_limit).on(c.id));
     flows.push_back(std::move(r));
   }
   return flows;

@@ -43,7 +43,8 @@ const Range kAny{};
 const Range kPositive{0, HUGE_VAL, true, false};
 const Range kNonNegative{0, HUGE_VAL, false, false};
 const Range kFraction{0, 1, false, true};
-const Range kBendAngle{0, 180, true, false};  // the contract's a ∈ (0, 180]
+const Range kBendAngle{0, 180, true, false};   // the contract's a ∈ (0, 180]
+const Range kWaterTemp{10, 60, false, false};  // where bending/flow.h knows water's properties
 
 /// A key read by dedicated code (an inline table of its own).
 struct ByHand {};
@@ -215,8 +216,8 @@ const std::vector<Key<Job>>& job_keys() {
       // [process]
       number<Job>("process", "cycle_time", &Job::cycle_time_s, 20, kPositive,
                   "the molding cycle, s"),
-      number<Job>("process", "coolant_temp", &Job::coolant_temp_c, 25, kAny,
-                  "coolant inlet temperature, °C"),
+      number<Job>("process", "coolant_temp", &Job::coolant_temp_c, 25, kWaterTemp,
+                  "coolant inlet temperature, °C (water's properties are known 10-60 °C)"),
       number<Job>("process", "flow_lpm", &Job::flow_lpm, 6, kPositive, "coolant flow, l/min"),
       number<Job>("process", "target_reynolds", &Job::target_reynolds, nullptr, kPositive,
                   "a Reynolds number to size the flow for, instead of flow_lpm"),

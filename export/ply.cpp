@@ -37,12 +37,10 @@ std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces) {
   for (const auto& s : surfaces) {
     // Coloured as maps/<surface>.svg: viridis from the surface's smallest to its largest
     // boundary distance, so a mesh viewer shows the same map.
-    double lo = 0, hi = 0;
-    if (!s.bdm->empty()) {
-      const auto [a, b] = std::minmax_element(s.bdm->begin(), s.bdm->end());
-      lo = *a;
-      hi = *b;
-    }
+    // The range of the finite distances: a vertex the map never reached (+inf) is grey.
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (double d : *s.bdm)
+      if (std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
     auto byte = [](double c) {
       return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 255.0)));
     };
@@ -53,7 +51,8 @@ std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces) {
       put(out, p.y());
       put(out, p.z());
       put(out, d);
-      const Rgb c = viridis(hi > lo ? (d - lo) / (hi - lo) : 0.0);
+      const Rgb c =
+          !std::isfinite(d) ? Rgb{0xb0, 0xb0, 0xb0} : viridis(hi > lo ? (d - lo) / (hi - lo) : 0.0);
       put(out, byte(c.r));
       put(out, byte(c.g));
       put(out, byte(c.b));

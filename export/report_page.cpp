@@ -2,6 +2,9 @@
 
 #include "export/svg_text.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace spiralcool {
 
 namespace {
@@ -51,7 +54,8 @@ std::string check_place(const json& c) {
   if (s.empty()) s = str(c, "surface");
   if (c.contains("bend") && c["bend"].is_number() && c["bend"].get<int>() > 0)
     s += ", bend " + std::to_string(c["bend"].get<int>());
-  if (c.contains("at") && c["at"].is_array() && c["at"].size() == 3)
+  if (c.contains("at") && c["at"].is_array() && c["at"].size() == 3 && c["at"][0].is_number() &&
+      c["at"][1].is_number() && c["at"][2].is_number())
     s += " at (" + fixed(c["at"][0].get<double>(), 1) + ", " + fixed(c["at"][1].get<double>(), 1) +
          ", " + fixed(c["at"][2].get<double>(), 1) + ")";
   if (!str(c, "to").empty()) s += " to " + str(c, "to");
@@ -158,9 +162,27 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
     h += "<tr><td class=\"l\">" + esc(str(s, "name")) + "</td><td class=\"l\">" +
          esc(str(s, "half")) + "</td><td>" + num(c, "covered_area_mm2", 0) + " mm²</td><td>" +
          num(c, "eligible_area_mm2", 0) + " mm²</td><td>" +
-         (c.contains("surface") ? percent(c["surface"].get<double>()) : "–") + "</td></tr>\n";
+         (c.contains("surface") && c["surface"].is_number() ? percent(c["surface"].get<double>())
+                                                            : "–") +
+         "</td></tr>\n";
   }
   h += "</table>\n";
+
+  // Links to a channel's drawing and tables, those written only.
+  auto links = [&](const std::string& id) {
+    std::string out;
+    for (const auto& [name, label] :
+         {std::pair<std::string, const char*>{"drawings/" + id + ".svg", "drawing"},
+          {"tube_" + id + "_lra.csv", "LRA"},
+          {"tube_" + id + "_machine.csv", "machine"}}) {
+      const bool written = std::any_of(files.begin(), files.end(),
+                                       [&](const PageFile& f) { return f.name == name; });
+      if (!written) continue;
+      out +=
+          std::string(out.empty() ? "" : " · ") + "<a href=\"" + esc(name) + "\">" + label + "</a>";
+    }
+    return out;
+  };
 
   // ---- Channels ----
   h += "<h2>Channels</h2>\n<table>\n<tr><th class=\"l\">channel</th><th class=\"l\">half</th>"
@@ -178,14 +200,12 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
          num(t, "cut_length_mm", 1) + " mm</td><td>" + num(t, "min_clr_mm", 1) + " mm</td><td>" +
          num(t, "max_deviation_mm", 2) + " mm</td><td>" + num(t, "bends_per_m", 1) + "</td><td>" +
          num(st, "max_mm", 1) + " mm</td><td>" +
-         (c.contains("spacing_within_tolerance")
+         (c.contains("spacing_within_tolerance") && c["spacing_within_tolerance"].is_number()
               ? percent(c["spacing_within_tolerance"].get<double>())
               : "–") +
          "</td><td>" + num(c.value("flow", json::object()), "reynolds", 0) + "</td><td>" +
          num(c.value("flow", json::object()), "pressure_drop_kpa", 1) +
-         " kPa</td><td class=\"l\"><a href=\"drawings/" + esc(id) +
-         ".svg\">drawing</a> · <a href=\"tube_" + esc(id) + "_lra.csv\">LRA</a> · <a href=\"tube_" +
-         esc(id) + "_machine.csv\">machine</a></td></tr>\n";
+         " kPa</td><td class=\"l\">" + links(id) + "</td></tr>\n";
   }
   h += "</table>\n";
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bending/arc_fit.h"
 #include "export/drawing_sheet.h"
 #include "export/export_error.h"
 #include "export/svg_text.h"
@@ -165,13 +166,13 @@ std::vector<std::string> tube_drawing_svg(const TubeDrawing& d, const TubeDrawin
       s += text({x + 0.42 * L.column_w, y}, value, "t");
       y += 5.2;
     };
+    // The envelope of the centre line itself (its arcs, not the corner points outside them).
     Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
-    for (const Vec3& p : d.path.points) {
+    for (const Vec3& p : sample_path(d.path, d.lra, 1.0)) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    double min_clr = kInf;
-    for (size_t i = 1; i <= n; ++i) min_clr = std::min(min_clr, d.path.clr[i]);
+    const double min_clr = d.lra.min_clr_mm;
     s += text({x, y}, "TUBE " + d.channel, "vn");
     y += 7;
     put("SIZE", "Ø" + fixed(d.od_mm, 1) + " × " + fixed(d.wall_mm, 1) + " mm");

@@ -130,7 +130,8 @@ TopoDS_Face profile(const Vec3& p, const Vec3& axis, double r_outer, double r_in
 
 /// Sweeps one solid along the wire and checks it: valid, and its volume within kVolumeTolerance
 /// of the exact one. \throw Error saying what went wrong.
-TopoDS_Shape sweep(const TopoDS_Wire& spine, const TopoDS_Face& face, double exact) {
+TopoDS_Shape sweep(const TopoDS_Wire& spine, const TopoDS_Face& face, double exact,
+                   double& measured) {
   BRepOffsetAPI_MakePipe pipe(spine, face);
   pipe.Build();
   if (!pipe.IsDone()) throw Error("OpenCASCADE rejects its sweep");
@@ -150,7 +151,7 @@ TopoDS_Shape sweep(const TopoDS_Wire& spine, const TopoDS_Face& face, double exa
     solid = fix.Shape();
   }
   if (!BRepCheck_Analyzer(solid).IsValid()) throw Error("its swept solid is not valid");
-  const double v = volume(solid);
+  const double v = measured = volume(solid);
   if (!(std::abs(v - exact) <= kVolumeTolerance * exact))
     throw Error("its swept solid has volume " + std::to_string(v) + " mm^3, not " +
                 std::to_string(exact));
@@ -189,8 +190,12 @@ TubeSolids make_tube_solids(const TubePath& path, double od_mm, double wall_mm, 
   out.centre_line = centre_line_wire(pieces);
   const Vec3 start = pieces.front().a;
   const Vec3 axis = (pieces.front().b - pieces.front().a).normalized();
-  if (tube) out.tube = sweep(out.centre_line, profile(start, axis, ro, ri), out.tube_exact_mm3);
-  if (bore) out.bore = sweep(out.centre_line, profile(start, axis, ro, 0), out.bore_exact_mm3);
+  if (tube)
+    out.tube =
+        sweep(out.centre_line, profile(start, axis, ro, ri), out.tube_exact_mm3, out.tube_mm3);
+  if (bore)
+    out.bore =
+        sweep(out.centre_line, profile(start, axis, ro, 0), out.bore_exact_mm3, out.bore_mm3);
   return out;
 }
 

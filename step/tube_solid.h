@@ -16,8 +16,9 @@ struct TubeSolids {
   TopoDS_Wire centre_line;
   TopoDS_Shape tube, bore;  ///< each null unless asked for
   double centre_line_mm = 0;
-  double tube_exact_mm3 = 0;  ///< π(r_o² − r_i²) × centre line
-  double bore_exact_mm3 = 0;  ///< π r_o² × centre line
+  double tube_exact_mm3 = 0;          ///< π(r_o² − r_i²) × centre line
+  double bore_exact_mm3 = 0;          ///< π r_o² × centre line
+  double tube_mm3 = 0, bore_mm3 = 0;  ///< as swept
 };
 
 /// The solids of one tube asked for (the hollow tube, its bore), each valid and within 0.5 % of

@@ -2,17 +2,10 @@
 
 #include <APIHeaderSection_MakeHeader.hxx>
 #include <BOPAlgo_ArgumentAnalyzer.hxx>
-#include <BRepBuilderAPI_MakeEdge.hxx>
-#include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
-#include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
-#include <BRepOffsetAPI_MakePipe.hxx>
-#include <BRep_Builder.hxx>
-#include <GC_MakeArcOfCircle.hxx>
 #include <GProp_GProps.hxx>
-#include <Geom_TrimmedCurve.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESBasic_Name.hxx>
 #include <IGESCAFControl_Reader.hxx>
@@ -26,10 +19,8 @@
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_Writer.hxx>
 #include <ShapeAnalysis_FreeBounds.hxx>
-#include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
 #include <StepData_StepModel.hxx>
-#include <TColStd_HSequenceOfTransient.hxx>
 #include <TCollection_ExtendedString.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TDF_Label.hxx>
@@ -39,9 +30,6 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_HSequenceOfShape.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Compound.hxx>
-#include <TopoDS_Edge.hxx>
-#include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 #include <TopoDS_Wire.hxx>
 #include <TransferBRep.hxx>
@@ -50,14 +38,10 @@
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
-#include <gp_Ax2.hxx>
-#include <gp_Circ.hxx>
-#include <gp_Pln.hxx>
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <tuple>
 
 #include <tbb/parallel_for.h>
 
@@ -144,6 +128,7 @@ void write_iges(const NamedShapes& shapes, const std::filesystem::path& path,
   Interface_Static::SetCVal("write.iges.unit", "MM");
   Interface_Static::SetIVal("write.iges.brep.mode", 0);
   IGESControl_Writer writer("MM", 0);
+  int label_index = 1;
   for (const auto& [shape, name] : shapes.shapes()) {
     if (!writer.AddShape(shape))
       throw Error(path.filename().string() + ": OpenCASCADE cannot translate " + name + " to IGES");
@@ -156,7 +141,8 @@ void write_iges(const NamedShapes& shapes, const std::filesystem::path& path,
     label->Init(1, new TCollection_HAsciiString(name.c_str()));
     entity->AddProperty(label);
     writer.Model()->AddWithRefs(label);
-    entity->SetLabel(new TCollection_HAsciiString(name.substr(0, 8).c_str()));
+    // IGES labels are 8 characters: the shape's index, unique where names share a start.
+    entity->SetLabel(new TCollection_HAsciiString(("C" + std::to_string(label_index++)).c_str()));
   }
   writer.ComputeModel();
   IGESData_GlobalSection g = writer.Model()->GlobalSection();
@@ -183,12 +169,8 @@ std::string label_name(const TDF_Label& label) {
   return utf8;
 }
 
-}  // namespace
-
-StepExportResult write_step_files(const std::vector<StepTube>& tubes, const StepFiles& files,
-                                  const StepExportOptions& options) {
-  const std::lock_guard<std::mutex> lock(translator_mutex());
-  const MutedMessenger muted;
+StepExportResult write_all(const std::vector<StepTube>& tubes, const StepFiles& files,
+                           const StepExportOptions& options) {
   StepExportResult result;
   NamedShapes tube_doc, bore_doc, axis_doc;
   // The sweeps side by side, one tube each; the documents and files after, in channel order.
@@ -214,15 +196,14 @@ StepExportResult write_step_files(const std::vector<StepTube>& tubes, const Step
       tube.centre_line_mm = bore.centre_line_mm = solids.centre_line_mm;
       tube.exact_volume_mm3 = solids.tube_exact_mm3;
       bore.exact_volume_mm3 = solids.bore_exact_mm3;
-      tube.volume_mm3 = volume(solids.tube);
-      bore.volume_mm3 = volume(solids.bore);
+      tube.volume_mm3 = solids.tube_mm3;
+      bore.volume_mm3 = solids.bore_mm3;
       tube_doc.add(solids.tube, t.name);
       bore_doc.add(solids.bore, t.name);
       tube.written = bore.written = true;
       axis_doc.add(solids.centre_line, t.name + " centre line");
     }
-    if (!tube.problem.empty() || !bore.written) {
-      if (tube.problem.empty()) tube.problem = "channel " + t.name + ": its bore cannot be swept";
+    if (!tube.problem.empty()) {
       bore.problem = tube.problem;
       result.warnings.push_back(tube.problem + "; left out of tubes.step and bores.step");
     }
@@ -244,6 +225,22 @@ StepExportResult write_step_files(const std::vector<StepTube>& tubes, const Step
   result.tubes_written = !tube_doc.empty();
   result.axes_written = !axis_doc.empty();
   return result;
+}
+
+}  // namespace
+
+StepExportResult write_step_files(const std::vector<StepTube>& tubes, const StepFiles& files,
+                                  const StepExportOptions& options) {
+  const std::lock_guard<std::mutex> lock(translator_mutex());
+  const MutedMessenger muted;
+  // OpenCASCADE throws Standard_Failure, which is no std::exception: told as an Error here (the
+  // sweeps catch theirs per tube, so this is the writing itself).
+  try {
+    return write_all(tubes, files, options);
+  } catch (const Standard_Failure& e) {
+    throw Error(std::string("OpenCASCADE failed while writing the STEP and IGES files: ") +
+                e.GetMessageString());
+  }
 }
 
 std::vector<StepShapeRead> read_step_shapes(const std::filesystem::path& path) {

@@ -399,6 +399,7 @@ class RegionCandidates {
         a.end_value_mm = a.bdm.back();
         a.area_inside_mm2 = area_above(region_.mesh.mesh, region_.bdm, a.end_value_mm);
         a.drag_failures = s.drag_failures;
+        a.round_holes = true;
         if (a.turns > 0 && a.length_mm > kMinWindingLengthPitches * W_)
           pending.emplace_back(std::move(a), rounded ? "drag, rounded levels, round the holes"
                                                      : "drag, round the holes");
@@ -535,8 +536,7 @@ void lay_channels(SurfaceDesign& d, const Mesh& mesh, const SurfacePipelineOptio
     for (int family = 0; family < 2; ++family) {
       size_t best = found.size();
       for (size_t i = 0; i < found.size(); ++i) {
-        const bool round = found[i].linking.find("round the holes") != std::string::npos;
-        if (round != (family == 1)) continue;
+        if (found[i].round_holes != (family == 1)) continue;
         if (best == found.size() || candidates->score(found[i]) > candidates->score(found[best]))
           best = i;
       }

@@ -82,6 +82,8 @@ struct ChannelAxis {
   double neighbour_share = 0;  ///< share of the length that has a neighbouring turn         ///<
                                ///< share of the length with neighbour spacing within tolerance
   double min_self_distance_mm = 0;  ///< smallest distance between non-adjacent segments
+  bool round_holes =
+      false;            ///< laid round its region's holes (SurfacePipelineOptions::round_holes)
   std::string linking;  ///< how its turns were laid: "drag", "winding, fixed boundary", "winding,
                         ///< free boundary", "fermat"
   double coverage_share = 0;  ///< of its region (own BDM > W/2): share within 0.6·W of the axis

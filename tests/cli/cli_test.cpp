@@ -1033,7 +1033,10 @@ TEST(Cli, RunReadsAStepPart) {
   const fs::path out = scratch() / "box_out";
   const Outcome r = run("run " + step.string() + " --out " + out.string());
   ASSERT_LE(r.status, 1) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;  // nothing from OpenCASCADE on stdout
+  // Nothing from OpenCASCADE on stdout: only SpiralCool's summary table.
+  EXPECT_EQ(r.out.rfind("channel    cut length", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.find("**"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Step File"), std::string::npos) << r.out;
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(report["part"]["source"], step.string());
   EXPECT_EQ(report["part"]["closed"], true);
