@@ -49,7 +49,8 @@ TEST(TubeClearance, ATurnThatComesBackBesideItselfIsFoundButItsOwnBendsAreNot) {
   TubeClearanceOptions o;
   const TubePath p = polyline(
       {{0, 0, 0}, {300, 0, 0}, {300, 150, 0}, {-20, 150, 0}, {-20, 14, 0}, {200, 14, 0}}, 36);
-  const Check* g = find(tube_clearances({{"s", p}}, o), "tube_gap", "s");
+  const std::vector<Check> checks = tube_clearances({{"s", p}}, o);
+  const Check* g = find(checks, "tube_gap", "s");
   ASSERT_NE(g, nullptr);
   EXPECT_NEAR(g->value, 2, 1e-6);
   EXPECT_FALSE(g->pass);
@@ -57,7 +58,8 @@ TEST(TubeClearance, ATurnThatComesBackBesideItselfIsFoundButItsOwnBendsAreNot) {
   // The same rectangle closed 30 mm away passes: the bends themselves are never counted.
   const TubePath wide = polyline(
       {{0, 0, 0}, {300, 0, 0}, {300, 150, 0}, {-20, 150, 0}, {-20, 30, 0}, {200, 30, 0}}, 36);
-  const Check* w = find(tube_clearances({{"s", wide}}, o), "tube_gap", "s");
+  const std::vector<Check> wide_checks = tube_clearances({{"s", wide}}, o);
+  const Check* w = find(wide_checks, "tube_gap", "s");
   ASSERT_NE(w, nullptr);
   EXPECT_TRUE(w->pass) << w->value;
   EXPECT_NEAR(w->value, 18, 1e-6);
