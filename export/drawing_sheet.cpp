@@ -47,6 +47,21 @@ std::string text(const Eigen::Vector2d& at, const std::string& s, const char* cl
   return out + ">" + xml_escape(s) + "</text>\n";
 }
 
+std::string polyline(const std::vector<Eigen::Vector2d>& points, const Placement& at,
+                     const char* cls, const std::string& extra) {
+  std::string s = "<polyline class=\"" + std::string(cls) + "\"" + extra + " points=\"";
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i) s += ' ';
+    s += xy(at(points[i]));
+  }
+  return s + "\"/>\n";
+}
+
+std::string circle(const Eigen::Vector2d& c, double r, const char* cls) {
+  return "<circle class=\"" + std::string(cls) + "\" cx=\"" + fixed(c.x(), 2) + "\" cy=\"" +
+         fixed(c.y(), 2) + "\" r=\"" + fixed(r, 2) + "\"/>\n";
+}
+
 std::string line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* cls) {
   return "<line class=\"" + std::string(cls) + "\" x1=\"" + fixed(a.x(), 2) + "\" y1=\"" +
          fixed(a.y(), 2) + "\" x2=\"" + fixed(b.x(), 2) + "\" y2=\"" + fixed(b.y(), 2) + "\"/>\n";

@@ -67,6 +67,11 @@ std::string text(const Eigen::Vector2d& at, const std::string& s, const char* cl
                  const char* anchor = "start", double rotate = 0);
 std::string line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* cls);
 std::string rect(double x, double y, double w, double h, const char* cls);
+/// A polyline of model points placed on the paper; `extra` goes into the element (attributes).
+std::string polyline(const std::vector<Eigen::Vector2d>& points, const Placement& at,
+                     const char* cls, const std::string& extra = "");
+/// A circle at a paper point, of paper radius r.
+std::string circle(const Eigen::Vector2d& centre, double r, const char* cls);
 /// A filled arrowhead at `tip`, pointing along `dir` (unit, paper).
 std::string arrow(const Eigen::Vector2d& tip, const Eigen::Vector2d& dir);
 /// A dimension between paper points a and b, its line `offset` away, its value in model mm.

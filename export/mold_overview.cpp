@@ -78,21 +78,6 @@ std::vector<std::vector<Eigen::Vector2d>> chain(
   return out;
 }
 
-std::string polyline(const std::vector<Eigen::Vector2d>& l, const Placement& at, const char* cls,
-                     const std::string& extra = "") {
-  std::string s = "<polyline class=\"" + std::string(cls) + "\"" + extra + " points=\"";
-  for (size_t i = 0; i < l.size(); ++i) {
-    if (i) s += ' ';
-    s += xy(at(l[i]));
-  }
-  return s + "\"/>\n";
-}
-
-std::string circle(const Eigen::Vector2d& c, double r, const char* cls) {
-  return "<circle class=\"" + std::string(cls) + "\" cx=\"" + fixed(c.x(), 2) + "\" cy=\"" +
-         fixed(c.y(), 2) + "\" r=\"" + fixed(r, 2) + "\"/>\n";
-}
-
 /// A bar of a round length near a fifth of the view's width, in five parts, with its length.
 std::string scale_bar(const Eigen::Vector2d& at, double scale, double view_w_mm) {
   const double target = 0.2 * view_w_mm / scale;

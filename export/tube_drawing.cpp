@@ -33,20 +33,6 @@ Eigen::Vector2d project(const DrawingAxes& a, const Vec3& p) {
   return {p.dot(a.right), p.dot(up)};
 }
 
-void put_lines(std::string& out, const std::vector<DrawingPolyline>& lines, const Placement& at,
-               const char* cls) {
-  for (const DrawingPolyline& l : lines) {
-    out += "<polyline class=\"";
-    out += cls;
-    out += "\" points=\"";
-    for (size_t i = 0; i < l.size(); ++i) {
-      if (i) out += ' ';
-      out += xy(at(l[i]));
-    }
-    out += "\"/>\n";
-  }
-}
-
 /// The middle of bend i's arc (3D): P + w·(clr / cos(θ/2) − clr), w the unit bisector.
 Vec3 arc_middle(const TubePath& p, size_t i) {
   const Vec3 u = (p.points[i] - p.points[i - 1]).normalized();
@@ -132,9 +118,9 @@ std::vector<std::string> tube_drawing_svg(const TubeDrawing& d, const TubeDrawin
     const Eigen::Vector2d shift(0.5 * kDimensionRoom, 0.5 * (kNameRoom - kDimensionRoom));
     const Placement at{cell_centre[k] + shift, boxes[k].mid(), sc};
     s += "<g id=\"view-" + std::to_string(k + 1) + "\">\n";
-    put_lines(s, v.smooth, at, "s");
-    put_lines(s, v.hidden, at, "h");
-    put_lines(s, v.visible, at, "v");
+    for (const auto& [lines, cls] :
+         {std::pair(&v.smooth, "s"), std::pair(&v.hidden, "h"), std::pair(&v.visible, "v")})
+      for (const DrawingPolyline& l : *lines) s += polyline(l, at, cls);
     // The view's name under its cell's top edge.
     std::string name = v.axes.name;
     if (k == 3 && iso_scale != scale) name += " (" + scale_text(iso_scale) + ")";
@@ -150,8 +136,7 @@ std::vector<std::string> tube_drawing_svg(const TubeDrawing& d, const TubeDrawin
       for (size_t i = 1; i <= n; ++i) {
         if ((i - 1) % label_step != 0 && i != n) continue;
         const Eigen::Vector2d p = at(project(v.axes, arc_middle(d.path, i)));
-        s += "<circle class=\"b\" cx=\"" + fixed(p.x(), 2) + "\" cy=\"" + fixed(p.y(), 2) +
-             "\" r=\"0.45\"/>\n";
+        s += circle(p, 0.45, "b");
         s += text(p + Eigen::Vector2d(0.8, -0.8), std::to_string(i), "bn");
       }
     }
