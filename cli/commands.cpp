@@ -574,12 +574,11 @@ StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
 
 /// drawings/<channel>.svg (and <channel>-2.svg … for its tables), one per tube
 /// (export/tube_drawing.h), the views by OpenCASCADE's hidden-line removal (step/tube_views.h).
-/// A tube whose views cannot be made gets a warning and no drawing; the files written are
-/// returned.
+/// A tube whose views cannot be made gets a warning and no drawing.
 template <class Channel>
-std::vector<std::string> write_drawings(const StagedDirectory& out, const Job& job,
-                                        const std::string& source, const std::string& job_file,
-                                        size_t n, Channel channel, const Console& console) {
+void write_drawings(const StagedDirectory& out, const Job& job, const std::string& source,
+                    const std::string& job_file, size_t n, Channel channel,
+                    const Console& console) {
   console.progress("shop drawings");
   const TubeOptions to = tube_options(job);
   const std::vector<DrawingAxes> axes = drawing_views();
@@ -588,7 +587,6 @@ std::vector<std::string> write_drawings(const StagedDirectory& out, const Job& j
   std::vector<ViewedTube> tubes;
   for (size_t i = 0; i < n; ++i) tubes.push_back({channel(i).tube.fit.path, to.od_mm, to.wall_mm});
   std::vector<TubeViews> views = tube_views(tubes, view_axes);
-  std::vector<std::string> written;
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
     if (!views[i].problem.empty()) {
@@ -621,21 +619,17 @@ std::vector<std::string> write_drawings(const StagedDirectory& out, const Job& j
       const std::string name =
           "drawings/" + c.id + (k == 0 ? "" : "-" + std::to_string(k + 1)) + ".svg";
       write_file(out.file(name), sheets[k]);
-      written.push_back(name);
     }
   }
-  return written;
 }
 
 /// drawings/cavity.svg and drawings/core.svg: each mould half seen along the draw direction,
 /// with its tubes, pins and keep-outs (export/mold_overview.h). A half without a working surface
 /// gets none.
-std::vector<std::string> write_overviews(const StagedDirectory& out, const Job& job,
-                                         const LoadedPart& part, const PartDesign& d,
-                                         const Tubes& tubes, const PartPipelineOptions& options) {
+void write_overviews(const StagedDirectory& out, const Job& job, const LoadedPart& part,
+                     const PartDesign& d, const Tubes& tubes, const PartPipelineOptions& options) {
   const TubeOptions to = tube_options(job);
   const Vec3 draw = vec(job.draw).normalized();
-  std::vector<std::string> written;
   for (const char* half : {"cavity", "core"}) {
     MoldOverview o;
     o.half = half;
@@ -666,9 +660,7 @@ std::vector<std::string> write_overviews(const StagedDirectory& out, const Job& 
       if (keep_out_in_half(z, draw, side)) o.zones.push_back(z);
     const std::string name = std::string("drawings/") + half + ".svg";
     write_file(out.file(name), mold_overview_svg(o));
-    written.push_back(name);
   }
-  return written;
 }
 
 /// Each tube's coolant flow (bending/flow.h), `channel(i)` for i < n, and its `coolant_turbulent`
@@ -913,12 +905,9 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     step = write_step_outputs(out, job, part.source, tubes.designs.size(), channel, console);
     clock.lap("step");
   }
-  std::vector<std::string> drawings;
   if (job.drawings) {
-    drawings = write_drawings(out, job, part.source, f.job, tubes.designs.size(), channel, console);
-    const std::vector<std::string> overviews =
-        write_overviews(out, job, part, design, tubes, options);
-    drawings.insert(drawings.end(), overviews.begin(), overviews.end());
+    write_drawings(out, job, part.source, f.job, tubes.designs.size(), channel, console);
+    write_overviews(out, job, part, design, tubes, options);
     clock.lap("drawings");
   }
 
