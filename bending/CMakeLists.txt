@@ -3,6 +3,10 @@ add_library(spiralcool_bending STATIC
   tube_path.cpp
   flow.h
   flow.cpp
+  block_fit.h
+  block_fit.cpp
+  bend_sequence.h
+  bend_sequence.cpp
   tube_clearance.h
   tube_clearance.cpp
   arc_fit.h
@@ -20,6 +24,7 @@ add_library(spiralcool_bending STATIC
   tube_suggestion.h
   tube_suggestion.cpp
 )
+
 target_include_directories(spiralcool_bending PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spiralcool_bending PUBLIC spiralcool_core PRIVATE TBB::tbb)
 target_compile_options(spiralcool_bending PRIVATE ${SPIRALCOOL_WARNINGS})

@@ -31,10 +31,16 @@ RouteInput route_input(const ChannelTubeInput& c, const std::vector<Vec3>& axis,
   RouteInput in{
       c.id, axis, (p[0] - p[1]).normalized(), (p[p.size() - 1] - p[p.size() - 2]).normalized(),
       {},   {}};
+  // Out of the back (a spiral's middle) or the nearest side (a Fermat channel's ends on its
+  // boundary) first, then the other of the two, then the farther sides: every leg square to a face.
+  const Vec3 back = block_face_normal(c.back);
   for (int e = 0; e < 2; ++e) {
-    const Vec3 side = nearest_side_face(e ? axis.back() : axis.front(), o.legs.block, o.draw);
-    (e ? in.outlet_directions : in.inlet_directions) =
-        c.ends_on_boundary ? std::vector<Vec3>{side, c.back} : std::vector<Vec3>{c.back, side};
+    const std::vector<Vec3> sides =
+        side_faces_by_distance(e ? axis.back() : axis.front(), o.legs.block, o.draw);
+    std::vector<Vec3>& dirs = e ? in.outlet_directions : in.inlet_directions;
+    dirs =
+        c.ends_on_boundary ? std::vector<Vec3>{sides[0], back} : std::vector<Vec3>{back, sides[0]};
+    dirs.insert(dirs.end(), sides.begin() + 1, sides.end());
   }
   return in;
 }

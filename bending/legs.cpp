@@ -109,6 +109,7 @@ Leg leg_out(const Vec3& end, const Vec3& heading, const Vec3& direction, const L
     at += via_mm * t;
   }
   turn(d);
+  const Vec3 straight_from = at;
   const double run = inside(at, o.block) ? exit_distance(at, d, o.block, leg.face) : 0.0;
   leg.path.points.push_back(at + (run + o.stub_mm) * d);
   leg.path.clr.push_back(0.0);
@@ -129,6 +130,14 @@ Leg leg_out(const Vec3& end, const Vec3& heading, const Vec3& direction, const L
     prev = p;
   }
   leg.length_mm += (leg.exit - prev).norm();
+  // Square: along a face's normal, the last straight starting inside the block, and no sample of
+  // the turns before it outside.
+  leg.square = d.cwiseAbs().maxCoeff() > 1.0 - 1e-9 && inside(straight_from, o.block);
+  for (const Vec3& q : leg.points) {
+    const Vec3 off = q - straight_from;
+    const bool on_straight = off.dot(d) >= -1e-6 && (off - off.dot(d) * d).norm() < 1e-6;
+    if (!on_straight && !inside(q, o.block)) leg.square = false;
+  }
   return leg;
 }
 
@@ -150,22 +159,35 @@ TubePath with_legs(const TubePath& tube, const Leg& inlet, const Leg& outlet) {
   return p;
 }
 
-Vec3 nearest_side_face(const Vec3& p, const std::array<double, 6>& b, const Vec3& draw) {
-  const Vec3 u = draw.normalized();
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 out = Vec3::UnitX();
+std::vector<Vec3> side_faces_by_distance(const Vec3& p, const std::array<double, 6>& b,
+                                         const Vec3& draw) {
+  const Vec3 back = block_face_normal(draw);
+  std::vector<std::pair<double, Vec3>> faces;
   for (int k = 0; k < 3; ++k)
     for (int side = 0; side < 2; ++side) {
       Vec3 n = Vec3::Zero();
       n[k] = side ? 1.0 : -1.0;
-      if (std::abs(n.dot(u)) > 0.5) continue;  // a back face, not a side
-      const double dist = side ? b[k + 3] - p[k] : p[k] - b[k];
-      if (dist < best) {
-        best = dist;
-        out = n;
-      }
+      if (std::abs(n.dot(back)) > 0.5) continue;  // a back face, not a side
+      faces.emplace_back(side ? b[k + 3] - p[k] : p[k] - b[k], n);
     }
+  // Stable: equal distances keep the order x, y.
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const auto& a, const auto& c) { return a.first < c.first; });
+  std::vector<Vec3> out;
+  for (const auto& f : faces) out.push_back(f.second);
   return out;
+}
+
+Vec3 nearest_side_face(const Vec3& p, const std::array<double, 6>& b, const Vec3& draw) {
+  return side_faces_by_distance(p, b, draw).front();
+}
+
+Vec3 block_face_normal(const Vec3& d) {
+  int k = 0;
+  d.cwiseAbs().maxCoeff(&k);
+  Vec3 n = Vec3::Zero();
+  n[k] = d[k] >= 0 ? 1.0 : -1.0;
+  return n;
 }
 
 namespace {
@@ -310,7 +332,9 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
           std::vector<Check> found;
           const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;
           clashes_of(leg, own, outlet, ob, on_part, c.id, nullptr, names, found, false);
-          double margin = leg.in_block ? 0.0 : -1e9;
+          // A leg a fitting cannot take loses to any that it can, and one from outside the block
+          // to any other.
+          double margin = !leg.in_block ? -2e9 : !leg.square ? -1e9 : 0.0;
           for (const Check& k : found) margin = std::min(margin, k.value - k.limit);
           clear = margin >= 0;
           if (!have || margin > best_margin) chosen = leg, best_margin = margin;

@@ -27,7 +27,8 @@ struct LegOptions {
   std::array<double, 6> block{};  ///< the mould block [xmin, ymin, zmin, xmax, ymax, zmax]
   double step_mm = 1.0;           ///< sampling of the leg's centre line
   double heading_mm = 2.0;        ///< the end's heading: differences over this much axis
-  double stub_mm = 20.0;          ///< straight beyond the block's face, for the fitting
+  double stub_mm =
+      20.0;  ///< straight beyond the block's face, for the fitting ([mold] fitting_length)
 };
 
 struct Leg {
@@ -38,6 +39,9 @@ struct Leg {
   double turn_deg = 0;       ///< the arc's angle
   double length_mm = 0;
   bool in_block = true;  ///< false: the channel's end itself lies outside the block
+  /// Leaves through its last straight, square to a face of the block (the exit direction is the
+  /// face's normal), with every turn inside the block: the leg a fitting can take.
+  bool square = true;
 };
 
 /// Where the tube of one channel runs: its legs around its axis.
@@ -72,6 +76,14 @@ TubePath with_legs(const TubePath& tube, const Leg& inlet, const Leg& outlet);
 
 /// The outward normal of the block's side face (one whose normal is not along draw) nearest p.
 Vec3 nearest_side_face(const Vec3& p, const std::array<double, 6>& block, const Vec3& draw);
+
+/// The outward normals of the block's side faces, the nearest to p first.
+std::vector<Vec3> side_faces_by_distance(const Vec3& p, const std::array<double, 6>& block,
+                                         const Vec3& draw);
+
+/// The outward normal of the block's face most nearly along d: a leg's exit direction, so that it
+/// leaves square to a face whatever the draw direction.
+Vec3 block_face_normal(const Vec3& d);
 
 struct LegClearanceOptions {
   double tube_od_mm = 12;

@@ -48,6 +48,7 @@ MachineTable machine_table(const LraTable& lra, const MachineOptions& o) {
     t.rows.push_back(row);
   }
   t.cut_length_mm = lra.cut_length_mm + o.grip_mm + o.tail_mm;
+  t.from_start = o.from_start;
   return t;
 }
 

@@ -32,6 +32,7 @@ struct MachineRow {
 struct MachineTable {
   std::vector<MachineRow> rows;  ///< n bends, then the last feed
   double cut_length_mm = 0;      ///< LRA cut length + grip + tail
+  bool from_start = true;        ///< bent from the path's start (the inlet), else its end
 };
 
 /// \throw InputError for a table without rows, or a springback that would make an angle

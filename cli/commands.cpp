@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "bending/arc_fit.h"
+#include "bending/bend_sequence.h"
+#include "bending/block_fit.h"
 #include "bending/channel_tubes.h"
 #include "bending/flow.h"
 #include "bending/legs.h"
@@ -302,7 +304,8 @@ TubeOptions tube_options(const Job& job) {
   o.machine.springback_per_deg = job.springback_per_deg;
   o.machine.elongation_per_bend_mm = job.elongation_per_bend_mm;
   o.machine.rotation_ccw = job.rotation == "ccw";
-  o.machine.from_start = job.bend_from == "start";
+  // "auto" starts from the inlet; bend_sequence_checks() then picks the end that bends clear.
+  o.machine.from_start = job.bend_from != "end";
   o.machine.grip_mm = job.grip_mm;
   o.machine.tail_mm = job.tail_mm;
   return o;
@@ -366,6 +369,9 @@ PartPipelineOptions part_options(const Job& job) {
   o.surface.spiral.bend_radius_mm = std::max(job.min_radius_mm, bend_radius_mm(tube_options(job)));
   o.surface.min_turn_gap_mm = job.tube_od_mm + job.min_tube_gap_mm;
   o.block_margin_mm = job.block_margin_mm;
+  // A leg turns out of the back at the bender's radius and leaves square: that much room, and
+  // an OD, behind the channels.
+  o.back_room_mm = bend_radius_mm(tube_options(job)) + job.tube_od_mm;
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
   o.keep_outs = keep_outs(job);
   return o;
@@ -395,6 +401,7 @@ ChannelTubesOptions channel_tubes_options(const Job& job, const PartDesign& d,
   ChannelTubesOptions o;
   o.tube = tube_options(job);
   o.legs.block = d.block;
+  o.legs.stub_mm = job.fitting_length_mm;
   // Legs are exact arcs, not fitted: at the bender's own radius.
   o.legs.bend_radius_mm = bend_radius_mm(o.tube);
   // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
@@ -711,6 +718,44 @@ void tube_clearance_checks(const Job& job, const Mesh* part, const std::vector<K
       }
 }
 
+/// Each tube's bend sequence (bending/bend_sequence.h) from the end the job names, or with
+/// bend_from = "auto" from the end that bends clear; the machine table is made again from that end.
+template <class Channel>
+void bend_sequence_checks(const Job& job, size_t n, Channel channel) {
+  const BendFrom from = job.bend_from == "start" ? BendFrom::kStart
+                        : job.bend_from == "end" ? BendFrom::kEnd
+                                                 : BendFrom::kAuto;
+  BendSequenceOptions o;
+  o.od_mm = job.tube_od_mm;
+  o.head_radius_mm = job.head_radius_mm;
+  o.head_length_mm = job.head_length_mm;
+  TubeOptions to = tube_options(job);
+  for (size_t i = 0; i < n; ++i) {
+    const CadChannel c = channel(i);
+    const BendEndChoice choice = choose_bend_end(c.tube.fit.path, from, o);
+    if (choice.from_start != c.tube.machine.from_start) {
+      to.machine.from_start = choice.from_start;
+      c.tube.machine = machine_table(c.tube.fit.lra, to.machine);
+    }
+    Check k = choice.check;
+    c.tube.checks.push_back(k.on(c.id));
+  }
+}
+
+/// Each tube against the mould block (bending/block_fit.h): inside it between its ends, and each
+/// end leaving square through a straight of at least [mold] fitting_length.
+template <class Channel>
+void block_fit_checks(const Job& job, const std::array<double, 6>& block, size_t n,
+                      Channel channel) {
+  BlockFitOptions o;
+  o.block = block;
+  o.fitting_length_mm = job.fitting_length_mm;
+  for (size_t i = 0; i < n; ++i) {
+    const CadChannel c = channel(i);
+    for (Check& k : block_fit_checks(c.id, c.tube.fit.path, o)) c.tube.checks.push_back(k);
+  }
+}
+
 /// The summary `run` and `bend` print on stdout, a row per channel: cut length, bends, Re,
 /// pressure drop, and its worst clearance (the one with the least margin over its limit) with
 /// what it is to. The failed checks follow on stderr.
@@ -892,6 +937,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
   tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), channel);
+  block_fit_checks(job, design.block, tubes.designs.size(), channel);
+  bend_sequence_checks(job, tubes.designs.size(), channel);
   clock.lap("clearances");
   const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), channel);
   clock.lap("flow");
@@ -998,15 +1045,17 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
     } catch (const InputError& e) {
       throw bending_error(e, job, "", f.axes + ": channel " + id + ": ");
     }
-    write_tube_tables(out, id, bent.back().tube);
   }
   const auto channel = [&](size_t i) {
     return CadChannel{bent[i].id, bent[i].tube, axes[i].second};
   };
+  tube_clearance_checks(job, nullptr, {}, bent.size(), channel);
+  // Before the tables: it may turn the machine's order round.
+  bend_sequence_checks(job, bent.size(), channel);
+  for (const BentChannel& c : bent) write_tube_tables(out, c.id, c.tube);
   std::optional<StepExportResult> step;
   if (job.step) step = write_step_outputs(out, job, f.axes, bent.size(), channel, console);
   if (job.drawings) write_drawings(out, job, f.axes, f.job, bent.size(), channel, console);
-  tube_clearance_checks(job, nullptr, {}, bent.size(), channel);
   const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), channel);
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
   for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)

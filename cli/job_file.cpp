@@ -221,6 +221,10 @@ const std::vector<Key<Job>>& job_keys() {
       number<Job>("process", "flow_lpm", &Job::flow_lpm, 6, kPositive, "coolant flow, l/min"),
       number<Job>("process", "target_reynolds", &Job::target_reynolds, nullptr, kPositive,
                   "a Reynolds number to size the flow for, instead of flow_lpm"),
+      number<Job>("process", "max_coolant_rise", &Job::max_coolant_rise_c, 3, kPositive,
+                  "the most the coolant may warm from inlet to outlet, °C"),
+      flag<Job>("process", "latent_heat", &Job::latent_heat, false,
+                "add the plastic's heat of crystallisation to the heat per cycle"),
       // [channel]
       number<Job>("channel", "bore", &Job::bore_mm, 10, kPositive, "the coolant bore D, mm"),
       number<Job>("channel", "depth", &Job::depth_mm, "auto", kPositive,
@@ -284,8 +288,12 @@ const std::vector<Key<Job>>& job_keys() {
                   "feed taken up by each bend, mm"),
       word<Job>("bender", "rotation", &Job::rotation, "ccw", {"ccw", "cw"},
                 "the sign of the machine's rotation"),
-      word<Job>("bender", "bend_from", &Job::bend_from, "start", {"start", "end"},
-                "the tube end the bender starts from"),
+      word<Job>("bender", "bend_from", &Job::bend_from, "auto", {"auto", "start", "end"},
+                "the tube end the bender starts from; auto: the end whose bend sequence is clear"),
+      number<Job>("bender", "head_radius", &Job::head_radius_mm, 0, kNonNegative,
+                  "the bending head's envelope round the feed axis, mm; 0: the stock alone"),
+      number<Job>("bender", "head_length", &Job::head_length_mm, 0, kNonNegative,
+                  "how far back along the stock the head's envelope reaches, mm"),
       // [mold]
       key<Job>("mold", "block", &Job::block, std::monostate{},
                "the mold block, mm; auto: the part's box + margin")
@@ -296,6 +304,8 @@ const std::vector<Key<Job>>& job_keys() {
                   "steel between a tube and the part, mm"),
       number<Job>("mold", "min_tube_gap", &Job::min_tube_gap_mm, 3, kPositive,
                   "steel between two tubes, mm"),
+      number<Job>("mold", "fitting_length", &Job::fitting_length_mm, 20, kPositive,
+                  "the straight, square to its face, that every leg ends in beyond the block, mm"),
       number<Job>("mold", "parting_height", &Job::parting_height_mm, "auto", kAny,
                   "the parting plane along draw, mm; auto: the part's lowest point"),
       number<Job>("mold", "parting_clearance", &Job::parting_clearance_mm, "auto", kNonNegative,
@@ -364,6 +374,8 @@ const std::vector<Key<PlasticMaterial>>& plastic_keys() {
       number<PlasticMaterial>("material.plastic", "eject_temp", &PlasticMaterial::eject_temp,
                               nullptr, kAny, "°C")
           .need(),
+      number<PlasticMaterial>("material.plastic", "latent_heat", &PlasticMaterial::latent_heat, 0,
+                              kNonNegative, "J/kg, the heat of crystallisation (X_c·ΔH_f)"),
   };
   return keys;
 }

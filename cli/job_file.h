@@ -53,6 +53,8 @@ struct Job {
   // [process]
   double cycle_time_s, coolant_temp_c, flow_lpm;
   std::optional<double> target_reynolds;
+  double max_coolant_rise_c;
+  bool latent_heat;  ///< add the plastic's heat of crystallisation to the heat per cycle
   // [channel]
   double bore_mm;
   std::optional<double> depth_mm, pitch_mm, margin_mm;  ///< none: "auto"
@@ -62,7 +64,7 @@ struct Job {
   double min_radius_mm;
   // [mold]
   std::optional<std::array<double, 6>> block;  ///< none: "auto"
-  double block_margin_mm, min_steel_mm, min_tube_gap_mm;
+  double block_margin_mm, min_steel_mm, min_tube_gap_mm, fitting_length_mm;
   std::optional<double> parting_height_mm, parting_clearance_mm;  ///< none: "auto"
   std::vector<EjectorPin> ejector_pins;
   std::vector<KeepOutSpec> keep_outs;
@@ -74,7 +76,8 @@ struct Job {
   std::optional<double> min_clr_mm;  ///< none: 3 × OD
   double min_straight_mm, tolerance_mm, grip_mm, tail_mm, max_angle_deg;
   double springback_fixed_deg, springback_per_deg, elongation_per_bend_mm;
-  std::string rotation, bend_from;
+  std::string rotation, bend_from;  ///< bend_from: "auto", "start" or "end"
+  double head_radius_mm, head_length_mm;
   std::vector<double> dies_mm;     ///< rotary-draw die radii; none: one die at min_clr()
   std::optional<double> clamp_mm;  ///< rotary-draw clamp length; none: 3 × OD
   double min_clr() const { return min_clr_mm ? *min_clr_mm : 3.0 * tube_od_mm; }

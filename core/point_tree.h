@@ -27,13 +27,15 @@ using PointTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
                                         PointCloud, 3, unsigned>;
 
-/// Squared distance from q to the nearest point of the tree (+inf for an empty tree).
-inline double nearest_squared(const PointTree& tree, const Vec3& q) {
+/// Squared distance from q to the nearest point of the tree (+inf for an empty tree); that
+/// point's index in `index` when given.
+inline double nearest_squared(const PointTree& tree, const Vec3& q, unsigned* index = nullptr) {
   unsigned idx = 0;
   double d2 = std::numeric_limits<double>::infinity();
   nanoflann::KNNResultSet<double, unsigned> rs(1);
   rs.init(&idx, &d2);
   tree.findNeighbors(rs, q.data(), nanoflann::SearchParams(10));
+  if (index) *index = idx;
   return d2;
 }
 

@@ -167,6 +167,7 @@ nlohmann::json tube_block(const TubeDesign& t, const TubeOptions& o) {
                       {"process", to_string(t.process)},
                       {"cut_length_mm", num(t.fit.lra.cut_length_mm)},
                       {"machine_cut_length_mm", num(t.machine.cut_length_mm)},
+                      {"bend_from", t.machine.from_start ? "start" : "end"},
                       {"bends", t.fit.path.bends()},
                       {"bends_per_m", num(t.fit.bends_per_m())},
                       {"min_clr_mm", num(t.fit.lra.min_clr_mm)},
@@ -304,7 +305,8 @@ nlohmann::json part_report(const nlohmann::json& job, const std::string& part_so
                     {"face", l.face},
                     {"turn_deg", num(l.turn_deg)},
                     {"length_mm", num(l.length_mm)},
-                    {"in_block", l.in_block}};
+                    {"in_block", l.in_block},
+                    {"square", l.square}};
       };
       channels[i]["legs"] = {{"inlet", leg(routes[i].inlet)}, {"outlet", leg(routes[i].outlet)}};
       channels[i]["legs"]["inlet"]["axis_dropped_mm"] = num(routes[i].trimmed_inlet_mm);

@@ -542,14 +542,15 @@ double scale_bar_mm(double extent_mm, double scale, double max_px) {
 
 /// The colour bar (max at the top) with ticks in mm, the legend and the scale bar below it.
 std::string draw_panel(double x, double y, double bar_h, const Range& values, const Shown& shown,
-                       double standoff_limit_mm, double scale, double extent_mm) {
+                       const MapOptions& o, double scale, double extent_mm) {
+  const double standoff_limit_mm = o.standoff_limit_mm;
   std::string out = "<g id=\"colour-bar\">\n";
   constexpr double w = 18;
   out += "<text class=\"view\" x=\"";
   put_fixed1(out, x);
   out += "\" y=\"";
   put_fixed1(out, y - 14);
-  out += "\">boundary distance (mm)</text>\n";
+  out += "\">" + xml_escape(o.value_name + " (" + o.value_unit + ")") + "</text>\n";
   for (int i = 0; i < kLevels; ++i) {
     out += "<rect class=\"c" + std::to_string(i) + "\" stroke-width=\"0\" x=\"";
     put_fixed1(out, x);
@@ -716,13 +717,13 @@ std::string surface_map_svg(const MapSurface& s, const std::vector<MapChannel>& 
          "</text>\n";
   out += "<text class=\"small\" x=\"" + fixed1(margin) + "\" y=\"56\">" +
          std::to_string(mesh.n_faces()) + " faces, " + std::to_string(channels.size()) +
-         (channels.size() == 1 ? " channel" : " channels") + ", boundary distance " +
-         fixed1(values.lo) + " to " + fixed1(values.hi) + " mm; draw direction " +
-         direction_name(draw) + "</text>\n";
+         (channels.size() == 1 ? " channel" : " channels") + ", " + xml_escape(o.value_name) + " " +
+         fixed1(values.lo) + " to " + fixed1(values.hi) + " " + xml_escape(o.value_unit) +
+         "; draw direction " + direction_name(draw) + "</text>\n";
   out += top_svg.body;
   out += side_svg.body;
   out += "<g id=\"labels\">\n" + top_svg.overlay + side_svg.overlay + "</g>\n";
-  out += draw_panel(panel_x, header + 6, bar_h, values, shown, o.standoff_limit_mm, scale,
+  out += draw_panel(panel_x, header + 6, bar_h, values, shown, o, scale,
                     std::max(top.across.size(), side.across.size()));
   out += "</svg>\n";
   return out;

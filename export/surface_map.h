@@ -45,6 +45,9 @@ struct MapOptions {
   double max_view_height_px = 900;  ///< the views are scaled down to stay below this height (px)
   double standoff_limit_mm = 0.5;   ///< stretches standing off more are drawn thick and warm
   bool cull_hidden = true;  ///< leave out faces that other faces hide wholly (smaller files)
+  /// What the colours carry, for the colour bar and the caption: the boundary distance in mm, or
+  /// another per-vertex value (the Eq. 1 map: "mold temperature difference", "°C").
+  std::string value_name = "boundary distance", value_unit = "mm";
 };
 
 /// The picture's SVG text. Both views share one scale (px per mm). Faces are painted back to

@@ -41,10 +41,12 @@ const std::vector<MoldMaterial>& mold_materials() {
 
 const std::vector<PlasticMaterial>& plastics() {
   static const std::vector<PlasticMaterial> library = {
-      {"PP", 900, 1900, 220, 70.0},           {"ABS", 1045, 1950, 230, 60.0},
-      {"PC", 1200, 1200, 296, std::nullopt},  {"PA6", 1130, 1650, 263, std::nullopt},
-      {"POM", 1415, 1500, 207, std::nullopt}, {"HDPE", 950, 2250, 228, std::nullopt},
-      {"PS", 1050, 1300, 227, std::nullopt},  {"PC/ABS", 1130, 1250, 273, std::nullopt},
+      // Latent heats: DSC of molded parts (docs/heat.md): PP 94–112 J/g, PA6 ≈ 70, POM ≈ 160
+      // (75–85 % of 190–230… 320 J/g crystalline), HDPE ≈ 200.
+      {"PP", 900, 1900, 220, 70.0, 100e3},           {"ABS", 1045, 1950, 230, 60.0, 0},
+      {"PC", 1200, 1200, 296, std::nullopt, 0},      {"PA6", 1130, 1650, 263, std::nullopt, 70e3},
+      {"POM", 1415, 1500, 207, std::nullopt, 160e3}, {"HDPE", 950, 2250, 228, std::nullopt, 200e3},
+      {"PS", 1050, 1300, 227, std::nullopt, 0},      {"PC/ABS", 1130, 1250, 273, std::nullopt, 0},
   };
   return library;
 }

@@ -24,6 +24,9 @@ struct PlasticMaterial {
   /// °C: the temperature at which the part is rigid enough to eject. Known only where a source
   /// gives it (the paper's PP and ABS); the job file must give it for the others.
   std::optional<double> eject_temp;
+  /// J/kg: the heat of crystallisation a molded part gives up, X_c·ΔH_f,100 (0 for amorphous
+  /// plastics). Only used when the job asks for it ([process] latent_heat).
+  double latent_heat = 0;
 };
 
 /// The library's mould materials: P20, H13, 1.2738, 7075, BeCu.

@@ -47,9 +47,14 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
       lo = lo.cwiseMin(part.point(v));
       hi = hi.cwiseMax(part.point(v));
     }
+    // Along the draw axis the legs leave through the back faces: room to turn square there.
+    int back = 0;
+    o.halves.draw.cwiseAbs().maxCoeff(&back);
     for (int i = 0; i < 3; ++i) {
-      d.block[i] = lo[i] - o.block_margin_mm;
-      d.block[i + 3] = hi[i] + o.block_margin_mm;
+      const double margin =
+          i == back ? std::max(o.block_margin_mm, lm + o.back_room_mm) : o.block_margin_mm;
+      d.block[i] = lo[i] - margin;
+      d.block[i + 3] = hi[i] + margin;
     }
   }
   for (const KeepOut& z : o.keep_outs) {

@@ -31,6 +31,10 @@ struct PartPipelineOptions {
   SurfacePipelineOptions surface;  ///< pattern, linking, margin, min radius (pitch from the rules)
   /// Mould block margin round the part (mm), used when halves.block is not given.
   double block_margin_mm = 40.0;
+  /// Room the legs need behind the channels to turn out of the back square to its face (the
+  /// bend radius and an OD): the auto block's back faces, along draw, sit at least depth + this
+  /// beyond the part, even where block_margin_mm is less.
+  double back_room_mm = 0.0;
   std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones (keep_out_in_half: which half)
   double tube_radius_mm = 6.0;     ///< outer radius of the tube (OD / 2)
   /// How far a channel may leave its working surface outward, away from the part, where the

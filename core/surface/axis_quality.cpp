@@ -115,8 +115,13 @@ double min_nonadjacent_distance(const std::vector<Vec3>& axis) {
 CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
                         const std::vector<std::vector<Vec3>>& axes, const CoverageOptions& o) {
   PointCloud cloud;
-  for (const auto& axis : axes) densify(axis, nullptr, o.radius_mm / 20.0, cloud.pts, nullptr);
+  std::vector<size_t> axis_end;  // cloud points [axis_end[k−1], axis_end[k]) are axis k's
+  for (const auto& axis : axes) {
+    densify(axis, nullptr, o.radius_mm / 20.0, cloud.pts, nullptr);
+    axis_end.push_back(cloud.pts.size());
+  }
   CoverageResult r;
+  r.covered_by_axis_mm2.assign(axes.size(), 0.0);
   std::unique_ptr<PointTree> tree;
   if (!cloud.pts.empty()) {
     tree = std::make_unique<PointTree>(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -140,7 +145,13 @@ CoverageResult coverage(const Mesh& mesh, const std::vector<double>& bdm,
       if (!(value > o.min_boundary_mm)) return;
       r.eligible_area_mm2 += sub_area;
       const Vec3 q = w * p[0] + u * p[1] + v * p[2];
-      if (tree && nearest_squared(*tree, q) <= r2) r.covered_area_mm2 += sub_area;
+      unsigned nearest = 0;
+      if (tree && nearest_squared(*tree, q, &nearest) <= r2) {
+        r.covered_area_mm2 += sub_area;
+        const size_t k = static_cast<size_t>(
+            std::upper_bound(axis_end.begin(), axis_end.end(), size_t{nearest}) - axis_end.begin());
+        r.covered_by_axis_mm2[k] += sub_area;
+      }
     };
     for (int i = 0; i < s; ++i)
       for (int j = 0; i + j < s; ++j) {

@@ -47,6 +47,8 @@ struct CoverageOptions {
 struct CoverageResult {
   double eligible_area_mm2 = 0;  ///< area with BDM > min_boundary_mm
   double covered_area_mm2 = 0;   ///< of that, the area within radius_mm of an axis
+  /// Per axis, the covered area nearest to it (a channel's share of the heat).
+  std::vector<double> covered_by_axis_mm2;
   double share() const {
     return eligible_area_mm2 > 0 ? covered_area_mm2 / eligible_area_mm2 : 1.0;
   }

@@ -722,7 +722,7 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     const std::string id = c["id"];
     const std::string sheet = slurp(out / "drawings" / (id + ".svg"));
     EXPECT_NE(sheet.find(">TUBE " + id + "<"), std::string::npos) << id;
-    EXPECT_NE(sheet.find(">ISOMETRIC<"), std::string::npos) << id;
+    EXPECT_NE(sheet.find(">ISOMETRIC"), std::string::npos) << id;  // its own scale, when it has one
     EXPECT_TRUE(fs::exists(out / "drawings" / (id + "-2.svg"))) << id;
   }
   // report.html in a real browser: Debian's headless Chromium reads it (its DOM holds the verdict,

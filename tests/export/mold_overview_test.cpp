@@ -2,13 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "core/samples/shapes.h"
 #include "export/export_error.h"
 #include "tests/export/occurrences.h"
 
 using namespace spiralcool;
+using spiralcool::testing::has_iso_date;
 using spiralcool::testing::occurrences;
 
 TEST(MoldOverview, ShowsTheBlockPartTubesPinsAndKeepOuts) {
@@ -53,7 +52,7 @@ TEST(MoldOverview, ShowsTheBlockPartTubesPinsAndKeepOuts) {
   EXPECT_NE(s.find("width=\"10.00\" height=\"20.00\""), std::string::npos);
   EXPECT_NE(s.find("from below"), std::string::npos);
   EXPECT_NE(s.find(">141.4 mm<"), std::string::npos);
-  EXPECT_FALSE(std::regex_search(s, std::regex("20[0-9][0-9]-[01][0-9]-[0-3][0-9]")));
+  EXPECT_FALSE(has_iso_date(s));
   EXPECT_EQ(mold_overview_svg(o), s);
 }
 

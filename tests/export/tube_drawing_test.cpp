@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 
 #include "export/export_error.h"
 #include "tests/export/occurrences.h"
 
 using namespace spiralcool;
+using spiralcool::testing::has_iso_date;
 using spiralcool::testing::occurrences;
 
 namespace {
@@ -92,7 +92,7 @@ TEST(TubeDrawing, SheetOneHasTheViewsDimensionsDataAndTitleBlock) {
     EXPECT_NE(s.find(t), std::string::npos) << t;
   EXPECT_NE(s.find(">" + std::string("36.0 mm") + "<"), std::string::npos);  // CLR (min)
   // No date or time anywhere.
-  EXPECT_FALSE(std::regex_search(s, std::regex("20[0-9][0-9]-[01][0-9]-[0-3][0-9]")));
+  EXPECT_FALSE(has_iso_date(s));
   // The same bytes every time.
   EXPECT_EQ(tube_drawing_svg(d), sheets);
 }
