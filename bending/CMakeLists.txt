@@ -1,6 +1,8 @@
 add_library(spiralcool_bending STATIC
   tube_path.h
   tube_path.cpp
+  heat.h
+  heat.cpp
   flow.h
   flow.cpp
   block_fit.h

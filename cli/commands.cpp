@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "bending/block_fit.h"
 #include "bending/channel_tubes.h"
 #include "bending/flow.h"
+#include "bending/heat.h"
 #include "bending/legs.h"
 #include "bending/tube_clearance.h"
 #include "bending/tube_design.h"
@@ -670,30 +672,106 @@ void write_overviews(const StagedDirectory& out, const Job& job, const LoadedPar
   }
 }
 
+/// A channel's coolant: its flow, and where the heat it carries is known, the water's rise.
+struct CoolantFlow {
+  FlowResult flow;
+  double water_c = 25;  ///< the temperature the water's properties were taken at
+  std::optional<double> heat_w, rise_c;
+};
+
 /// Each tube's coolant flow (bending/flow.h), `channel(i)` for i < n, and its `coolant_turbulent`
 /// check: Re against the curved-pipe critical number at the tightest turn of its coil (Schmidt),
-/// at least 4000.
+/// at least 4000. With the heat each channel carries (`heat_w`, W), the coolant's rise and its
+/// `coolant_rise` check against [process] max_coolant_rise, the flow taken again at the mean bulk
+/// temperature (one fixed-point pass).
 template <class Channel>
-std::vector<FlowResult> coolant_flows(const Job& job, size_t n, Channel channel) {
+std::vector<CoolantFlow> coolant_flows(const Job& job, size_t n, Channel channel,
+                                       const std::vector<double>* heat_w = nullptr) {
   FlowOptions fo;
   fo.flow_lpm = job.flow_lpm;
   fo.target_reynolds = job.target_reynolds;
   fo.coolant_temp_c = job.coolant_temp_c;
   fo.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
-  std::vector<FlowResult> flows;
+  std::vector<CoolantFlow> flows;
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
-    FlowResult r;
+    CoolantFlow f;
+    f.water_c = job.coolant_temp_c;
     try {
-      r = tube_flow(c.tube.fit.path, fo);
+      f.flow = tube_flow(c.tube.fit.path, fo);
+      if (heat_w && i < heat_w->size()) {
+        f.heat_w = (*heat_w)[i];
+        CoolantRise rise = coolant_rise(*f.heat_w, f.flow.flow_lpm, job.coolant_temp_c);
+        FlowOptions mean = fo;
+        mean.coolant_temp_c = f.water_c = rise.mean_c;
+        f.flow = tube_flow(c.tube.fit.path, mean);
+        f.rise_c = coolant_rise(*f.heat_w, f.flow.flow_lpm, job.coolant_temp_c).rise_c;
+      }
     } catch (const InputError& e) {
       throw InputError(std::string("[process] ") + e.what());
     }
     c.tube.checks.push_back(
-        Check::at_least("coolant_turbulent", r.reynolds, r.turbulence_limit).on(c.id));
-    flows.push_back(std::move(r));
+        Check::at_least("coolant_turbulent", f.flow.reynolds, f.flow.turbulence_limit).on(c.id));
+    if (f.rise_c)
+      c.tube.checks.push_back(
+          Check::at_most("coolant_rise", *f.rise_c, job.max_coolant_rise_c).on(c.id));
+    flows.push_back(std::move(f));
   }
   return flows;
+}
+
+/// The heat of one shot and each channel's share of it, by the working-surface area it covers
+/// (measure_built_coverage() first).
+struct HeatShares {
+  PartHeat part;
+  std::vector<double> covered_mm2, heat_w;  ///< per channel
+};
+
+HeatShares heat_shares(const Job& job, const LoadedPart& part, const PartDesign& d) {
+  HeatShares h;
+  try {
+    h.part = part_heat(part_volume_mm3(part.mesh, d.part_closed, job.thickness_mm), job.plastic,
+                       job.latent_heat, job.cycle_time_s);
+  } catch (const InputError& e) {
+    throw InputError(part.source + ": " + e.what());
+  }
+  h.covered_mm2.assign(d.channels.size(), 0.0);
+  for (const WorkingSurface& s : d.surfaces) {
+    size_t k = 0;  // the surface's channels in order, as measure_built_coverage() gave them
+    for (size_t i = 0; i < d.channels.size(); ++i)
+      if (d.channel_surface[i] == s.name && k < s.design.coverage.covered_by_axis_mm2.size())
+        h.covered_mm2[i] = s.design.coverage.covered_by_axis_mm2[k++];
+  }
+  double total = 0;
+  for (double a : h.covered_mm2) total += a;
+  for (double a : h.covered_mm2) h.heat_w.push_back(total > 0 ? h.part.power_w * a / total : 0.0);
+  return h;
+}
+
+/// The paper's Eq. 1 on the part, locally (bending/heat.h), for maps/part_delta_t.svg,
+/// part_delta_t.ply and the `mold_delta_t` check: judged where a working surface is meant to be
+/// covered (its points farther than W/2 from its boundary, within l_m + W/4 of the part).
+DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign& d,
+                       const Tubes& tubes) {
+  const PlasticMaterial& pl = job.plastic;
+  const double melt_drop = pl.melt_temp - pl.eject_temp.value_or(pl.melt_temp);
+  // c_p, or with [process] latent_heat the effective c_p + latent / (T_melt − T_eject).
+  const double cp =
+      pl.specific_heat + (job.latent_heat && melt_drop > 0 ? pl.latent_heat / melt_drop : 0.0);
+  DeltaTMapOptions o;
+  const double factor_per_m = pl.density * cp * (0.5 * job.thickness_mm * 1e-3) /
+                              (job.cycle_time_s * job.mold.conductivity);
+  o.kelvin_per_mm = factor_per_m * melt_drop * 1e-3;
+  o.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
+  const double W = d.rules.pitch_mm;
+  o.judged_within_mm = d.rules.depth_mm + 0.25 * W;
+  for (const WorkingSurface& s : d.surfaces)
+    for (auto v : s.mesh.vertices())
+      if (s.design.bdm.distance[v.idx()] > 0.5 * W) o.judged_near.push_back(s.mesh.point(v));
+  std::vector<std::vector<Vec3>> lines;
+  for (const TubeDesign& t : tubes.designs)
+    lines.push_back(sample_path(t.fit.path, t.fit.lra, 1.0));
+  return delta_t_map(part.mesh, lines, o, job.max_delta_t);
 }
 
 /// The tubes' clearances as built (bending/tube_clearance.h): to the part, to each pin and
@@ -760,13 +838,16 @@ void block_fit_checks(const Job& job, const std::array<double, 6>& block, size_t
 /// pressure drop, and its worst clearance (the one with the least margin over its limit) with
 /// what it is to. The failed checks follow on stderr.
 template <class Channel>
-std::string channel_summary(size_t n, Channel channel, const std::vector<FlowResult>& flows) {
+std::string channel_summary(size_t n, Channel channel, const std::vector<CoolantFlow>& flows) {
+  // Padded to w characters (UTF-8: "°" is one).
   auto pad = [](std::string s, size_t w) {
-    if (s.size() < w) s.append(w - s.size(), ' ');
+    size_t chars = 0;
+    for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
+    if (chars < w) s.append(w - chars, ' ');
     return s + " ";
   };
   std::string out = pad("channel", 10) + pad("cut length", 12) + pad("bends", 6) + pad("Re", 7) +
-                    pad("pressure drop", 14) + "worst clearance\n";
+                    pad("pressure drop", 14) + pad("rise", 9) + "worst clearance\n";
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
     const Check* worst = nullptr;
@@ -779,8 +860,11 @@ std::string channel_summary(size_t n, Channel channel, const std::vector<FlowRes
     out +=
         pad(c.id, 10) + pad(short_number(c.tube.fit.lra.cut_length_mm, 5) + " mm", 12) +
         pad(std::to_string(c.tube.fit.path.bends()), 6) +
-        pad(i < flows.size() ? short_number(std::round(flows[i].reynolds), 6) : "-", 7) +
-        pad(i < flows.size() ? short_number(flows[i].pressure_drop_kpa, 3) + " kPa" : "-", 14) +
+        pad(i < flows.size() ? short_number(std::round(flows[i].flow.reynolds), 6) : "-", 7) +
+        pad(i < flows.size() ? short_number(flows[i].flow.pressure_drop_kpa, 3) + " kPa" : "-",
+            14) +
+        pad(i < flows.size() && flows[i].rise_c ? short_number(*flows[i].rise_c, 2) + " °C" : "-",
+            9) +
         (worst ? short_number(worst->value, 3) + " mm to " + (worst->to.empty() ? "?" : worst->to) +
                      " (" + worst->name + (worst->pass ? "" : ", FAILS") + ")"
                : std::string("-")) +
@@ -790,23 +874,29 @@ std::string channel_summary(size_t n, Channel channel, const std::vector<FlowRes
 }
 
 /// A channel's `flow` block in report.json.
-nlohmann::json flow_json(const FlowResult& r, double water_temp_c) {
-  return {{"water_temp_c", water_temp_c},
-          {"flow_lpm", r.flow_lpm},
-          {"velocity_m_s", r.velocity_m_s},
-          {"reynolds", r.reynolds},
-          {"critical_reynolds_curved", r.critical_reynolds},
-          {"turbulent_curved", r.turbulent_curved},
-          {"turbulent_straight", r.turbulent_straight},
-          {"regime", r.regime},
-          {"friction_straight", r.straight_friction},
-          {"pressure_drop_kpa", r.pressure_drop_kpa},
-          {"straight_kpa", r.straight_kpa},
-          {"coil_kpa", r.coil_kpa},
-          {"bends_kpa", r.bends_kpa},
-          {"discrete_bends", r.discrete_bends},
-          {"coil_mm", r.coil_mm},
-          {"tightest_curvature_ratio", r.tightest_delta}};
+nlohmann::json flow_json(const CoolantFlow& f, double max_rise_c) {
+  const FlowResult& r = f.flow;
+  nlohmann::json j = {{"water_temp_c", f.water_c},
+                      {"flow_lpm", r.flow_lpm},
+                      {"velocity_m_s", r.velocity_m_s},
+                      {"reynolds", r.reynolds},
+                      {"critical_reynolds_curved", r.critical_reynolds},
+                      {"turbulent_curved", r.turbulent_curved},
+                      {"turbulent_straight", r.turbulent_straight},
+                      {"regime", r.regime},
+                      {"friction_straight", r.straight_friction},
+                      {"pressure_drop_kpa", r.pressure_drop_kpa},
+                      {"straight_kpa", r.straight_kpa},
+                      {"coil_kpa", r.coil_kpa},
+                      {"bends_kpa", r.bends_kpa},
+                      {"discrete_bends", r.discrete_bends},
+                      {"coil_mm", r.coil_mm},
+                      {"tightest_curvature_ratio", r.tightest_delta}};
+  if (f.heat_w) j["heat_w"] = *f.heat_w;
+  if (f.rise_c) j["coolant_rise_c"] = *f.rise_c;
+  // What the flow would have to be for the rise to meet the limit (the rise goes as 1/flow).
+  if (f.rise_c && *f.rise_c > 0) j["flow_for_max_rise_lpm"] = r.flow_lpm * *f.rise_c / max_rise_c;
+  return j;
 }
 
 /// report.json's `step`: the files written and, per channel, its solids' volumes.
@@ -857,7 +947,8 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
                    const PartDesign& d, const Tubes& tubes,
                    const std::optional<TubeSuggestion>& suggestion,
                    const std::optional<StepExportResult>& step,
-                   const std::vector<FlowResult>& flows, Stopwatch& clock) {
+                   const std::vector<CoolantFlow>& flows, const HeatShares& heat,
+                   const DeltaTMap& delta_t, const Check& delta_t_check, Stopwatch& clock) {
   for (size_t i = 0; i < tubes.designs.size(); ++i)
     write_tube_tables(out, d.channels[i].id, tubes.designs[i]);
   std::vector<PlySurface> ply;
@@ -882,20 +973,67 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
                surface_map_svg({s.name, &s.mesh, &s.design.bdm.distance, &s.design.face_region},
                                map, map_options));
   }
+  // Eq. 1 on the part: the judged vertices' values, the others grey.
+  {
+    std::vector<double> judged = delta_t.delta_t_c;
+    for (size_t v = 0; v < judged.size(); ++v)
+      if (!delta_t.judged[v]) judged[v] = std::numeric_limits<double>::quiet_NaN();
+    write_file(
+        out.file("part_delta_t.ply"),
+        part_map_ply(part.mesh, judged, "delta_t",
+                     "SpiralCool Eq. 1 mold temperature difference, degC (NaN: not judged)"));
+    std::vector<MapChannel> lines;
+    for (size_t i = 0; i < tubes.designs.size(); ++i)
+      lines.push_back({d.channels[i].id,
+                       sample_path(tubes.designs[i].fit.path, tubes.designs[i].fit.lra, 2.0),
+                       {},
+                       {}});
+    // The worst place, when it fails, marked as the surface maps mark a failed check.
+    if (!delta_t_check.pass && delta_t_check.at && !lines.empty())
+      lines.front().marks.push_back({*delta_t_check.at, "mold_delta_t"});
+    MapOptions o = map_options;
+    o.value_name = "mold ΔT, Eq. 1";
+    o.value_unit = "°C";
+    o.standoff_limit_mm = HUGE_VAL;
+    write_file(out.file("maps/part_delta_t.svg"),
+               surface_map_svg({"part", &part.mesh, &judged, nullptr}, lines, o));
+  }
   clock.lap("maps");
   nlohmann::json report = part_report(job.echo, part.source, part.mesh, d, tubes.designs,
                                       tube_options(job), tubes.routes, clock.ms());
   if (suggestion) report["tube_suggestion"] = tube_suggestion_json(*suggestion);
   if (step) report["step"] = step_json(*step);
-  for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)
-    report["channels"][i]["flow"] = flow_json(flows[i], job.coolant_temp_c);
+  for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i) {
+    report["channels"][i]["flow"] = flow_json(flows[i], job.max_coolant_rise_c);
+    if (i < heat.covered_mm2.size())
+      report["channels"][i]["flow"]["covered_area_mm2"] = heat.covered_mm2[i];
+  }
+  report["heat"] = {{"part_volume_mm3", heat.part.volume_mm3},
+                    {"part_mass_kg", heat.part.mass_kg},
+                    {"sensible_j", heat.part.sensible_j},
+                    {"latent_j", heat.part.latent_j},
+                    {"latent_included", job.latent_heat},
+                    {"per_cycle_j", heat.part.per_cycle_j},
+                    {"power_w", heat.part.power_w},
+                    {"shared_by", "covered working-surface area per channel"}};
+  report["heat"]["mold_delta_t"] = {{"max_c", delta_t.max_c},
+                                    {"mean_c", delta_t.mean_c},
+                                    {"share_above_limit", delta_t.share_above},
+                                    {"limit_c", job.max_delta_t},
+                                    {"judged_vertices", delta_t.judged_count},
+                                    {"vertices", delta_t.delta_t_c.size()},
+                                    {"map", "maps/part_delta_t.svg"},
+                                    {"ply", "part_delta_t.ply"}};
+  report["checks"].push_back(check_json(delta_t_check));
   write_file(out.file("report.json"), report.dump(2) + "\n");
   write_file(out.file("report.html"), report_html(report, page_files(out)));
 }
 
 /// Names every failed check on stderr; 1 when one failed, else 0.
-int failed_checks(const Console& console, const PartDesign& d, const Tubes& tubes) {
-  bool pass = true;
+int failed_checks(const Console& console, const PartDesign& d, const Tubes& tubes,
+                  const Check& part_check) {
+  console.failed(part_check);
+  bool pass = part_check.pass;
   for (size_t i = 0; i < tubes.designs.size(); ++i) {
     console.failed(tubes.designs[i], d.channels[i].id);
     pass = pass && tubes.designs[i].pass();
@@ -940,8 +1078,13 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   block_fit_checks(job, design.block, tubes.designs.size(), channel);
   bend_sequence_checks(job, tubes.designs.size(), channel);
   clock.lap("clearances");
-  const std::vector<FlowResult> flows = coolant_flows(job, tubes.designs.size(), channel);
-  clock.lap("flow");
+  const HeatShares heat = heat_shares(job, part, design);
+  const std::vector<CoolantFlow> flows =
+      coolant_flows(job, tubes.designs.size(), channel, &heat.heat_w);
+  const DeltaTMap delta_t = mold_delta_t(job, part, design, tubes);
+  Check delta_t_check = Check::at_most("mold_delta_t", delta_t.max_c, job.max_delta_t);
+  delta_t_check.near(delta_t.at, "part");
+  clock.lap("flow_and_heat");
 
   const std::optional<TubeSuggestion> suggestion =
       tube_suggestion(job, part, design, options, console);
@@ -958,11 +1101,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
     clock.lap("drawings");
   }
 
-  write_outputs(out, job, part, design, tubes, suggestion, step, flows, clock);
+  write_outputs(out, job, part, design, tubes, suggestion, step, flows, heat, delta_t,
+                delta_t_check, clock);
   out.commit();
   console.progress("wrote " + job.out_dir);
   console.summary(channel_summary(tubes.designs.size(), channel, flows));
-  return failed_checks(console, design, tubes);
+  return failed_checks(console, design, tubes, delta_t_check);
 }
 
 namespace {
@@ -1056,10 +1200,10 @@ int run_bend(const BendFlags& f, const CommonFlags& common) {
   std::optional<StepExportResult> step;
   if (job.step) step = write_step_outputs(out, job, f.axes, bent.size(), channel, console);
   if (job.drawings) write_drawings(out, job, f.axes, f.job, bent.size(), channel, console);
-  const std::vector<FlowResult> flows = coolant_flows(job, bent.size(), channel);
+  const std::vector<CoolantFlow> flows = coolant_flows(job, bent.size(), channel);
   nlohmann::json report = bend_report(f.axes, job.echo, bent, o);
   for (size_t i = 0; i < flows.size() && i < report["channels"].size(); ++i)
-    report["channels"][i]["flow"] = flow_json(flows[i], job.coolant_temp_c);
+    report["channels"][i]["flow"] = flow_json(flows[i], job.max_coolant_rise_c);
   if (step) report["step"] = step_json(*step);
   write_file(out.file("report.json"), report.dump(2) + "\n");
   out.commit();

@@ -880,6 +880,9 @@ Job embedded_job(const std::string& part) {
     j.bore_mm = 10.0;
     j.depth_mm = 12.7;
     j.pitch_mm = 20.0;
+    // Its coolant: water at 25 °C at Re = 10^5, as the paper simulated it (42 l/min in a 10 mm
+    // bore).
+    j.target_reynolds = 1e5;
   }
   return j;
 }

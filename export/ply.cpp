@@ -72,4 +72,38 @@ std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces) {
   return out;
 }
 
+std::string part_map_ply(const Mesh& part, const std::vector<double>& values,
+                         const std::string& property, const std::string& comment) {
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment + "\n";
+  out += "element vertex " + std::to_string(part.n_vertices()) +
+         "\nproperty double x\nproperty double y\nproperty double z\nproperty double " + property +
+         "\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out += "element face " + std::to_string(part.n_faces()) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (double d : values)
+    if (std::isfinite(d)) lo = std::min(lo, d), hi = std::max(hi, d);
+  auto byte = [](double c) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 255.0)));
+  };
+  for (auto v : part.vertices()) {
+    const Vec3& p = part.point(v);
+    const double d = v.idx() < static_cast<int>(values.size()) ? values[v.idx()] : NAN;
+    put(out, p.x());
+    put(out, p.y());
+    put(out, p.z());
+    put(out, d);
+    const Rgb c =
+        !std::isfinite(d) ? Rgb{0xb0, 0xb0, 0xb0} : viridis(hi > lo ? (d - lo) / (hi - lo) : 0.0);
+    put(out, byte(c.r));
+    put(out, byte(c.g));
+    put(out, byte(c.b));
+  }
+  for (auto f : part.faces()) {
+    put(out, static_cast<std::uint8_t>(3));
+    for (auto v : part.fv_range(f)) put(out, static_cast<std::int32_t>(v.idx()));
+  }
+  return out;
+}
+
 }  // namespace spiralcool

@@ -22,4 +22,10 @@ struct PlySurface {
 /// k-th face of that surface here.
 std::string working_surfaces_ply(const std::vector<PlySurface>& surfaces);
 
+/// A per-vertex map on the part (the Eq. 1 temperature difference): binary PLY with x, y, z, the
+/// value under `property` (NaN where not judged) and viridis colours over the finite values'
+/// range (grey where NaN), and the part's faces.
+std::string part_map_ply(const Mesh& part, const std::vector<double>& values,
+                         const std::string& property, const std::string& comment);
+
 }  // namespace spiralcool

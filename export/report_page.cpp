@@ -153,6 +153,24 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
   row("largest standoff", num(design, "max_standoff_mm", 1) + " mm");
   h += "</table>\n";
 
+  // ---- Heat ----
+  if (r.contains("heat") && r["heat"].is_object()) {
+    const json& heat = r["heat"];
+    const json& dt = heat.value("mold_delta_t", json::object());
+    h += "<h2>Heat (docs/heat.md)</h2>\n<table>\n";
+    row("part", num(heat, "part_mass_kg", 3) + " kg (" + num(heat, "part_volume_mm3", 0) + " mm³)");
+    row("heat per cycle", num(heat, "per_cycle_j", 0) + " J" +
+                              (heat.value("latent_included", false)
+                                   ? " (latent heat " + num(heat, "latent_j", 0) + " J included)"
+                                   : " (sensible; latent heat not included)"));
+    row("to remove", num(heat, "power_w", 0) + " W, shared by the area each channel covers");
+    row("mold ΔT on the part (Eq. 1, locally)",
+        "largest " + num(dt, "max_c", 2) + " °C, mean " + num(dt, "mean_c", 2) + " °C; " +
+            percent(dt.value("share_above_limit", 0.0)) + " of the judged part above " +
+            num(dt, "limit_c", 1) + " °C (maps/part_delta_t.svg)");
+    h += "</table>\n";
+  }
+
   // ---- Coverage ----
   h += "<h2>Coverage</h2>\n<table>\n<tr><th class=\"l\">working surface</th><th "
        "class=\"l\">half</th><th>area covered</th><th>of area farther than W/2 from the "
@@ -188,7 +206,9 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
   h += "<h2>Channels</h2>\n<table>\n<tr><th class=\"l\">channel</th><th class=\"l\">half</th>"
        "<th>axis length</th><th>turns</th><th>bends</th><th>cut length</th><th>min CLR</th>"
        "<th>max deviation</th><th>bends / m</th><th>largest standoff</th><th>spacing within "
-       "W ± 10 %</th><th>Re</th><th>pressure drop</th><th class=\"l\">files</th></tr>\n";
+       "W ± 10 %</th><th>Re</th><th>pressure drop</th><th>coolant rise</th><th "
+       "class=\"l\">files</th>"
+       "</tr>\n";
   for (const json& c : channels) {
     const json& t = c.value("tube", json::object());
     const json& st = c.value("standoff", json::object());
@@ -204,8 +224,9 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
               ? percent(c["spacing_within_tolerance"].get<double>())
               : "–") +
          "</td><td>" + num(c.value("flow", json::object()), "reynolds", 0) + "</td><td>" +
-         num(c.value("flow", json::object()), "pressure_drop_kpa", 1) +
-         " kPa</td><td class=\"l\">" + links(id) + "</td></tr>\n";
+         num(c.value("flow", json::object()), "pressure_drop_kpa", 1) + " kPa</td><td>" +
+         num(c.value("flow", json::object()), "coolant_rise_c", 2) + " °C</td><td class=\"l\">" +
+         links(id) + "</td></tr>\n";
   }
   h += "</table>\n";
 

@@ -41,6 +41,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(bending_tests
   bending/block_fit_test.cpp
+  bending/heat_test.cpp
   bending/bend_sequence_test.cpp
   bending/tube_clearance_test.cpp
   bending/flow_test.cpp

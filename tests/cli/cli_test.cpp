@@ -572,7 +572,7 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   // The 12 mm tube reaches the coverage target on both halves, measured on the tubes as built
   // (legs in, shortened ends out): the core's crown, which no rounded turn reaches, gets a
   // pocket's pass of its own. No other tube is suggested.
-  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 1) << r.err;  // mold_delta_t, below
   EXPECT_GE(report["coverage"]["cavity"].get<double>(), 0.9);
   EXPECT_GE(report["coverage"]["core"].get<double>(), 0.9);
   EXPECT_FALSE(report.contains("tube_suggestion"));
@@ -587,9 +587,38 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   std::set<std::string> halves;
   for (const auto& c : report["channels"]) halves.insert(c["half"].get<std::string>());
   EXPECT_EQ(halves, (std::set<std::string>{"cavity", "core"}));
-  // Every check passes: the tubes — legs included — are within the freeform bender's limits
-  // (radius, straights, tolerance), and their legs keep clear of every tube and the part.
-  for (const auto& c : report["checks"]) EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  // Every check passes but one: the tubes — legs included — are within the freeform bender's
+  // limits (radius, straights, tolerance), their legs keep clear of every tube and the part and
+  // leave square through the block, each bends clear from one end, and the water rises less than
+  // 3 °C at the paper's Re 10^5. Eq. 1 on the part finds one hot place, at the cavity's crown
+  // between the spiral's last turn and its pocket's short pass, just above the 10 °C limit: a real
+  // gap of the layout, reported with its place (a vertex or so of 33 000 judged).
+  for (const auto& c : report["checks"]) {
+    if (c["name"] == "mold_delta_t") {
+      EXPECT_GT(c["value"].get<double>(), 9.0);
+      EXPECT_LT(c["value"].get<double>(), 12.0);
+      EXPECT_GT(c["at"][2].get<double>(), 140.0) << c.dump();  // at the crown
+      continue;
+    }
+    EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  }
+  EXPECT_LT(report["heat"]["mold_delta_t"]["share_above_limit"].get<double>(), 0.001);
+  EXPECT_LT(report["heat"]["mold_delta_t"]["mean_c"].get<double>(), 2.59);  // Eq. 1's own W/2
+  for (const char* name :
+       {"coolant_rise", "bend_sequence", "inlet_fitting", "outlet_fitting", "tube_in_block"}) {
+    int n = 0;
+    for (const auto& c : report["checks"]) n += c["name"] == name;
+    EXPECT_EQ(n, static_cast<int>(report["channels"].size())) << name;
+  }
+  // The paper reports a coolant rise of 0.82 °C for its spiral at Re 10^5; its longest channel
+  // here carries the most of the shot's heat.
+  double rise = 0;
+  for (const auto& c : report["channels"])
+    rise = std::max(rise, c["flow"]["coolant_rise_c"].get<double>());
+  EXPECT_GT(rise, 0.5);
+  EXPECT_LT(rise, 2.0);
+  EXPECT_TRUE(fs::exists(out / "maps" / "part_delta_t.svg"));
+  EXPECT_TRUE(fs::exists(out / "part_delta_t.ply"));
   // Room to stand off: half the bend radius by default, echoed; each channel says how far it used
   // it, and none comes nearer the part than l_m (check part_distance_mm, passing above).
   EXPECT_EQ(report["inputs"]["channel"]["max_standoff"], "auto");
@@ -689,14 +718,17 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     }
   }
   EXPECT_EQ(report["step"]["files"].size(), 4u);
-  // The coolant: 6 L/min of water at 25 °C (ν = 0.8927 mm²/s) through the 10 mm bore gives
-  // Re = 4Q/(π d ν) = 14 263, above Schmidt's curved-pipe critical number at a 36 mm turn
-  // (10 436): turbulent; a pressure drop that grows with the tube's length.
+  // The coolant: the paper's Re 10^5 through the 10 mm bore, water at its mean temperature
+  // (about 25 °C, ν ≈ 0.89 mm²/s): Q = Re·π d ν / 4 ≈ 42 l/min, far above Schmidt's curved-pipe
+  // critical number at a 36 mm turn (10 436): turbulent; a pressure drop that grows with the
+  // tube's length.
   for (const auto& c : report["channels"]) {
     const auto& flow = c["flow"];
-    EXPECT_NEAR(flow["reynolds"].get<double>(), 4 * 1e-4 / (3.14159265358979 * 0.01 * 0.8927e-6),
-                40.0)
+    EXPECT_NEAR(flow["reynolds"].get<double>(), 1e5, 1.0) << c["id"];
+    EXPECT_NEAR(flow["flow_lpm"].get<double>(),
+                1e5 * 3.14159265358979 * 0.01 * 0.8927e-6 / 4 * 60000, 1.0)
         << c["id"];
+    EXPECT_GE(flow["water_temp_c"].get<double>(), 25.0) << c["id"];
     EXPECT_NEAR(flow["critical_reynolds_curved"].get<double>(), 10436, 10) << c["id"];
     EXPECT_TRUE(flow["turbulent_curved"].get<bool>()) << c["id"];
     EXPECT_GT(flow["pressure_drop_kpa"].get<double>(),
@@ -712,7 +744,7 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
     ASSERT_NE(row, std::string::npos) << id << " in\n" << r.out;
     const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
     EXPECT_NE(line.find(" mm to "), std::string::npos) << line;
-    EXPECT_NE(line.find("14265"), std::string::npos) << line;
+    EXPECT_NE(line.find("100000"), std::string::npos) << line;  // the paper's Re
   }
   int turbulence_checks = 0;
   for (const auto& c : report["checks"]) turbulence_checks += c["name"] == "coolant_turbulent";
@@ -741,12 +773,14 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
                               .c_str()),
               0);
     const std::string html = slurp(dom);
-    EXPECT_NE(html.find("Every check passed"), std::string::npos);
+    EXPECT_EQ(html.find("Every check passed"), std::string::npos);
+    EXPECT_NE(html.find("mold_delta_t"), std::string::npos);
     size_t images = 0;
     for (size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1))
       ++images;
-    // The two maps, sheet 1 of each tube's drawing, the two overviews.
-    EXPECT_EQ(images, 2 + report["channels"].size() + 2);
+    // The three maps (two working surfaces, Eq. 1 on the part), sheet 1 of each tube's drawing,
+    // the two overviews.
+    EXPECT_EQ(images, 3 + report["channels"].size() + 2);
     for (const auto& c : report["channels"])
       EXPECT_NE(html.find("<b>" + c["id"].get<std::string>() + "</b>"), std::string::npos);
     ASSERT_EQ(std::system(("timeout 120 /usr/bin/chromium" + flags +
@@ -1249,13 +1283,18 @@ TEST(Cli, StepAndDrawingsFalseWriteNoCadFilesAndNoDrawings) {
 
 TEST(Cli, TheExampleJobFilesRunAsTheySay) {
   const fs::path jobs = fs::path(SPIRALCOOL_EXAMPLES) / "jobs";
-  // The helmet's: the paper's case study I, every key written out, every check passing.
+  // The helmet's: the paper's case study I, every key written out, every check passing but Eq. 1's
+  // hot place at the crown.
   {
     const fs::path out = scratch() / "example_helmet";
     const Outcome r =
         run("run --job " + (jobs / "helmet.toml").string() + " --out " + out.string() + " --quiet");
-    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.status, 1) << r.err;
     const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    // The one failure of the default helmet (Cli.RunHelmetWritesTheContractFiles): Eq. 1's hot
+    // place at the crown.
+    for (const auto& c : report["checks"])
+      EXPECT_TRUE(c["pass"].get<bool>() || c["name"] == "mold_delta_t") << c.dump();
     EXPECT_EQ(report["design"]["depth_mm"], 12.7);
     EXPECT_EQ(report["inputs"]["bender"]["min_clr"], 36.0);
   }
