@@ -318,9 +318,13 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
       // (out over the boundary of its first).
       const Vec3 curl = curving_towards(outlet ? reversed : c.axis, 10.0);
       const Vec3 vias[4] = {Vec3::Zero(), away, curl, -curl};
+      // Legs ranked by: starting inside the block; keeping clear of the tubes, the part and the
+      // zones (else the one that comes least close); then leaving square to a face for its
+      // fitting. A clash is a tube that cannot be built; a leg off square still can, with an
+      // elbow at the face, so a clear one off square beats a square one that clashes.
       Leg chosen;
       bool have = false, clear = false;
-      double best_margin = 0;
+      std::array<double, 3> best{};
       for (const Vec3& dir : outlet ? c.outlet_directions : c.inlet_directions) {
         // Each way out with the shortest straight between its turns, then one a radius longer
         // (farther from the turns it rises over).
@@ -332,12 +336,12 @@ std::vector<ChannelRoute> route_legs(const std::vector<RouteInput>& channels, co
           std::vector<Check> found;
           const size_t own = c.own_axis >= 0 ? static_cast<size_t>(c.own_axis) : ci;
           clashes_of(leg, own, outlet, ob, on_part, c.id, nullptr, names, found, false);
-          // A leg a fitting cannot take loses to any that it can, and one from outside the block
-          // to any other.
-          double margin = !leg.in_block ? -2e9 : !leg.square ? -1e9 : 0.0;
+          double margin = 0.0;
           for (const Check& k : found) margin = std::min(margin, k.value - k.limit);
-          clear = margin >= 0;
-          if (!have || margin > best_margin) chosen = leg, best_margin = margin;
+          const std::array<double, 3> rank = {leg.in_block ? 0.0 : -1.0, margin,
+                                              leg.square ? 0.0 : -1.0};
+          clear = leg.in_block && margin >= 0 && leg.square;
+          if (!have || rank > best) chosen = leg, best = rank;
           have = true;
         }
         if (clear) break;

@@ -427,7 +427,7 @@ struct Tubes {
 /// Every channel's tube, legs and tables. A channel whose end had to be shortened for its leg
 /// follows the tube: its axis is the one the tube was bent along.
 Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, const Job& job,
-                    const LoadedPart& part) {
+                    const LoadedPart& part, const PartPipelineOptions& options) {
   std::vector<ChannelTubeInput> in;
   for (size_t i = 0; i < d.channels.size(); ++i)
     in.push_back({d.channels[i].id, d.channels[i].points,
@@ -443,16 +443,18 @@ Tubes channel_tubes(PartDesign& d, const ChannelTubesOptions& o, const Job& job,
   for (size_t i = 0; i < bent.size(); ++i) {
     ChannelAxis& c = d.channels[i];
     if (bent[i].trimmed_inlet_mm > 0 || bent[i].trimmed_outlet_mm > 0) {
-      // The legs took whole points off the ends: the standoff keeps the points left.
+      // The legs took whole points off the ends: the channel, in its surface's design too, is
+      // measured again on the points left (the report describes the axis written).
       const auto first = std::find(c.points.begin(), c.points.end(), bent[i].axis.front());
       const size_t from = static_cast<size_t>(first - c.points.begin());
-      if (c.standoff_mm.size() == c.points.size() && from + bent[i].axis.size() <= c.points.size())
-        c.standoff_mm = std::vector<double>(c.standoff_mm.begin() + from,
-                                            c.standoff_mm.begin() + from + bent[i].axis.size());
-      else
-        c.standoff_mm.clear();
+      if (from + bent[i].axis.size() <= c.points.size())
+        for (WorkingSurface& s : d.surfaces)
+          if (s.name == d.channel_surface[i]) {
+            shorten_channel(s.design, c.id, from, bent[i].axis.size(), options.surface);
+            for (const ChannelAxis& a : s.design.channels)
+              if (a.id == c.id) c = a;
+          }
       c.points = bent[i].axis;
-      c.length_mm = bent[i].tube.fit.axis_length_mm;
     }
     t.designs.push_back(bent[i].tube);
     t.routes.push_back(bent[i].route);
@@ -1065,8 +1067,8 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.skip();  // the part pipeline times its own stages
 
   console.progress("legs, tubes and bending tables");
-  Tubes tubes =
-      channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job, part);
+  Tubes tubes = channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job,
+                              part, options);
   clock.lap("tubes");
   // Each channel as the checks and the CAD exports take it.
   const auto channel = [&](size_t i) {

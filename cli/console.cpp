@@ -32,13 +32,25 @@ void Console::failed(const Check& c, const std::string& surface) const {
   std::cerr << "spiralcool: check " << c.name << (surface.empty() ? "" : " on " + surface)
             << (c.channel.empty() ? "" : " (channel " + c.channel + ")")
             << " failed: " << format_number(c.value) << (at_least ? " < " : " > ")
-            << format_number(c.limit) << "\n";
+            << format_number(c.limit);
+  // A clearance or fit names where and what it comes near.
+  if (c.at)
+    std::cerr << " at (" << format_number(c.at->x()) << ", " << format_number(c.at->y()) << ", "
+              << format_number(c.at->z()) << ")";
+  if (!c.to.empty()) std::cerr << " near " << c.to;
+  if (c.bend > 0) std::cerr << ", bend " << c.bend;
+  std::cerr << "\n";
 }
 
 void Console::failed(const TubeDesign& tube, const std::string& channel) const {
-  // Once per limit: each place that breaks one is in the report.
-  for (Check c : tube.checks)
-    if (!c.at) failed(c.on(channel));
+  // Once per limit: a limit the tube is held to as a whole (no place) is named once, its places
+  // are in the report; a check that stands alone with its place (a clearance, a fitting, the bend
+  // sequence) is named with it.
+  for (Check c : tube.checks) {
+    bool has_whole = false;
+    for (const Check& w : tube.checks) has_whole = has_whole || (w.name == c.name && !w.at);
+    if (!c.at || !has_whole) failed(c.on(channel));
+  }
 }
 
 }  // namespace spiralcool::cli

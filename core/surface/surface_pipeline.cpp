@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include "core/errors.h"
 #include "core/format.h"
@@ -649,6 +650,45 @@ SurfaceDesign design_surface(const Mesh& mesh, const SurfacePipelineOptions& o) 
   d.checks = surface_checks(d, o);
   timer.lap("checks");
   return d;
+}
+
+void shorten_channel(SurfaceDesign& d, const std::string& id, size_t from, size_t count,
+                     const SurfacePipelineOptions& o) {
+  for (ChannelAxis& a : d.channels) {
+    if (a.id != id) continue;
+    if (from == 0 && count == a.points.size()) return;
+    auto keep = [&](auto& v) {
+      if (v.size() == a.points.size())
+        v = std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin() + from,
+                                                                        v.begin() + from + count);
+      else
+        v.clear();
+    };
+    keep(a.bdm);
+    keep(a.standoff_mm);
+    a.points = std::vector<Vec3>(a.points.begin() + from, a.points.begin() + from + count);
+    const double W = o.spiral.pitch_mm;
+    a.length_mm = polyline_length(a.points);
+    measure_standoff(a);
+    a.tightest_radius_mm = tightest_radius(a.points, FairingOptions().scale_mm);
+    a.turn_separation_mm = min_turn_gap(a.points, kTurnSeparationPitches * W);
+    a.min_self_distance_mm = min_nonadjacent_distance(a.points);
+    if (a.bdm.size() == a.points.size()) {
+      const auto spacing = neighbour_spacing(a.points, a.bdm, W);
+      a.spacing_share = spacing_share_within(a.points, spacing, W, o.spacing_tolerance);
+      a.neighbour_share = neighbour_share(a.points, spacing);
+    }
+    // Its checks as surface_checks() made them, measured again (others, added by later stages,
+    // stay as they are).
+    for (Check& c : d.checks) {
+      if (c.channel != id) continue;
+      if (c.name == "turn_spacing")
+        c = Check::at_least(c.name, a.spacing_share, c.limit).on(id);
+      else if (c.name == "turn_separation_mm" || c.name == "turn_gap_mm")
+        c = Check::at_least(c.name, a.turn_separation_mm, c.limit).on(id);
+    }
+    break;
+  }
 }
 
 void measure_built_coverage(SurfaceDesign& d, const Mesh& mesh,

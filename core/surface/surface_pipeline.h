@@ -151,6 +151,15 @@ void measure_built_coverage(SurfaceDesign& design, const Mesh& mesh,
                             const std::vector<std::vector<Vec3>>& centre_lines,
                             const SurfacePipelineOptions& options);
 
+/// A channel of the design kept only from point `from` for `count` points (the bending stage
+/// shortened its ends for its legs): its figures — length, tightest radius, turn separation,
+/// spacing shares, closest approach, standoff — measured again on what is left, and the surface's
+/// checks of it (turn spacing, separation, gap) renewed, so that the report describes the axis
+/// written. The coverage is measured again by measure_built_coverage().
+/// \pre `id` names a channel of the design; from + count ≤ its points; count ≥ 2.
+void shorten_channel(SurfaceDesign& design, const std::string& id, size_t from, size_t count,
+                     const SurfacePipelineOptions& options);
+
 /// Text for a SpiralEnd, as written in reports.
 const char* to_string(SpiralEnd end);
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -804,6 +805,35 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   const std::string axes = slurp(out / "axes.csv");
   EXPECT_EQ(axes.rfind("channel,point,x,y,z\ncavity-1,0,", 0), 0u);
   EXPECT_NE(axes.find("\ncore-1,0,"), std::string::npos);
+  // The report describes the axes written: each channel's points and length are those of its
+  // rows in axes.csv, also where its ends were shortened for the legs.
+  {
+    std::map<std::string, std::vector<Vec3>> rows;
+    std::istringstream in(axes);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream f(line);
+      std::string id, k, x, y, z;
+      std::getline(f, id, ',');
+      std::getline(f, k, ',');
+      std::getline(f, x, ',');
+      std::getline(f, y, ',');
+      std::getline(f, z, ',');
+      rows[id].emplace_back(std::stod(x), std::stod(y), std::stod(z));
+    }
+    int shortened = 0;
+    for (const auto& c : report["channels"]) {
+      const auto& p = rows[c["id"].get<std::string>()];
+      double length = 0;
+      for (size_t i = 1; i < p.size(); ++i) length += (p[i] - p[i - 1]).norm();
+      EXPECT_EQ(c["points"].get<size_t>(), p.size()) << c["id"];
+      EXPECT_NEAR(c["axis_length_mm"].get<double>(), length, 1e-3 * length) << c["id"];
+      shortened += c["legs"]["inlet"]["axis_dropped_mm"].get<double>() > 0 ||
+                   c["legs"]["outlet"]["axis_dropped_mm"].get<double>() > 0;
+    }
+    EXPECT_GE(shortened, 1);
+  }
   EXPECT_EQ(slurp(out / "regions.csv").rfind("surface,face,region\ncavity,0,", 0), 0u);
   const std::string ply = slurp(out / "working_surfaces.ply");
   EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
@@ -1356,4 +1386,159 @@ TEST(Cli, EveryPinsMarginToTheBuiltTubesIsReported) {
       for (const auto& c : report["checks"]) found += c["name"] == name && c["channel"] == ch["id"];
       EXPECT_EQ(found, 1) << name << " " << ch["id"];
     }
+}
+
+namespace {
+
+/// axes.csv rows of a flat Archimedean spiral r = 40 … 160 mm, 20 mm pitch, in z = `z`, inner
+/// end first, a point a mm; and of a straight line.
+std::string flat_spiral_rows(const std::string& id, double z) {
+  std::string rows;
+  const double a = 40, b = 20 / (2 * M_PI);
+  int k = 0;
+  for (double t = 0; t <= 6 * 2 * M_PI; t += 1.0 / std::hypot(a + b * t, b), ++k) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%s,%d,%.12g,%.12g,%.12g\n", id.c_str(), k,
+                  (a + b * t) * std::cos(t), (a + b * t) * std::sin(t), z);
+    rows += row;
+  }
+  return rows;
+}
+
+std::string line_rows(const std::string& id, const Vec3& from, const Vec3& to) {
+  std::string rows;
+  for (int k = 0; k <= 100; ++k) {
+    const Vec3 p = from + (to - from) * (k / 100.0);
+    char row[160];
+    std::snprintf(row, sizeof row, "%s,%d,%.12g,%.12g,%.12g\n", id.c_str(), k, p.x(), p.y(), p.z());
+    rows += row;
+  }
+  return rows;
+}
+
+const nlohmann::json* check_named(const nlohmann::json& report, const std::string& name,
+                                  const std::string& channel) {
+  for (const auto& c : report["checks"])
+    if (c["name"] == name && c.value("channel", "") == channel) return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(Cli, ASpiralBentFromItsOuterEndIsFoundAndAutoBendsItFromTheInnerOne) {
+  const fs::path axes = scratch() / "flat_spiral.csv";
+  write_text(axes, "channel,point,x,y,z\n" + flat_spiral_rows("s", 0));
+  for (const std::string from : {"end", "auto"}) {
+    const fs::path job = scratch() / ("bend_from_" + from + ".toml");
+    write_text(job, "[bender]\nbend_from = \"" + from +
+                        "\"\n[output]\nstep = false\n"
+                        "drawings = false\n");
+    const fs::path out = scratch() / ("bend_from_" + from);
+    const Outcome r = run("bend " + axes.string() + " --job " + job.string() + " --out " +
+                          out.string() + " --od 12");
+    ASSERT_LE(r.status, 1) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    const nlohmann::json* c = check_named(report, "bend_sequence", "s");
+    ASSERT_NE(c, nullptr);
+    if (from == "end") {
+      // The path runs inner end first: its end is the outer one. The stock crosses the finished
+      // outer turn: failed, with the bend, the place (on the outer turn) and what it meets.
+      EXPECT_EQ(r.status, 1);
+      EXPECT_FALSE((*c)["pass"].get<bool>());
+      EXPECT_GE((*c)["bend"].get<int>(), 1);
+      EXPECT_EQ((*c)["to"], "the stock");
+      EXPECT_GT(std::hypot((*c)["at"][0].get<double>(), (*c)["at"][1].get<double>()), 140.0);
+      EXPECT_NE(r.err.find("bend_sequence"), std::string::npos) << r.err;
+      EXPECT_EQ(report["channels"][0]["tube"]["bend_from"], "end");
+    } else {
+      EXPECT_EQ(r.status, 0) << r.err;
+      EXPECT_TRUE((*c)["pass"].get<bool>());
+      EXPECT_EQ(report["channels"][0]["tube"]["bend_from"], "start");
+      // The machine table is the one of that end: its first feed is the LRA's first straight.
+      const std::string lra = slurp(out / "tube_s_lra.csv"),
+                        machine = slurp(out / "tube_s_machine.csv");
+      EXPECT_FALSE(lra.empty());
+      EXPECT_FALSE(machine.empty());
+    }
+  }
+}
+
+TEST(Cli, TwoChannelsTooCloseAreFoundWithEachOtherAndPassOnceApart) {
+  // Two straight channels 14 mm apart, centre to centre: 2 mm of steel between 12 mm tubes,
+  // below the 3 mm gap. Moved 16 mm apart, they pass.
+  for (double apart : {14.0, 16.0}) {
+    const fs::path axes = scratch() / "two_lines.csv";
+    write_text(axes, "channel,point,x,y,z\n" + line_rows("a", Vec3(0, 0, 0), Vec3(300, 0, 0)) +
+                         line_rows("b", Vec3(0, apart, 0), Vec3(300, apart, 0)));
+    const fs::path job = scratch() / "two_lines.toml", out = scratch() / "two_lines";
+    write_text(job, "[output]\nstep = false\ndrawings = false\n");
+    const Outcome r = run("bend " + axes.string() + " --job " + job.string() + " --out " +
+                          out.string() + " --od 12");
+    ASSERT_LE(r.status, 1) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    for (const char* id : {"a", "b"}) {
+      const nlohmann::json* c = check_named(report, "tube_gap", id);
+      ASSERT_NE(c, nullptr) << id;
+      EXPECT_NEAR((*c)["value"].get<double>(), apart - 12.0, 0.05) << id;
+      EXPECT_EQ((*c)["pass"].get<bool>(), apart > 15.0) << id;
+      EXPECT_EQ((*c)["to"], std::string("channel ") + (id[0] == 'a' ? "b" : "a"));
+      EXPECT_NEAR((*c)["at"][1].get<double>(), id[0] == 'a' ? 0.0 : apart, 1e-6);
+    }
+    EXPECT_EQ(r.status, apart > 15.0 ? 0 : 1);
+  }
+}
+
+TEST(Cli, ATubeThroughThePartAndABlockTooSmallForTheLegsAreFoundWhere) {
+  // On the helmet: a depth of 8 mm leaves less than OD/2 + min_steel = 9 mm between the tubes'
+  // axes and the part; a block 10 mm round the part leaves no room for the legs to turn out
+  // square. Each is found on its channels with the place, and passes at the paper's depth with
+  // the auto block.
+  struct Case {
+    std::string name, keys, check;
+  };
+  for (const Case& k :
+       {Case{"shallow", "[channel]\ndepth = 8\n", "tube_part_steel"},
+        Case{"small_block", "[mold]\nmargin = 10\nblock = [-125, -169, -10, 125, 169, 167]\n",
+             "inlet_fitting"},
+        Case{"as_designed", "", ""}}) {
+    const fs::path job = scratch() / (k.name + ".toml");
+    write_text(job, "[part]\nbuiltin = \"helmet\"\n" + k.keys +
+                        "[output]\nstep = false\ndrawings = false\nsuggest_tube = false\n");
+    const fs::path out = scratch() / k.name;
+    const Outcome r = run("run --job " + job.string() + " --out " + out.string());
+    ASSERT_LE(r.status, 1) << k.name << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    int failed = 0;
+    for (const auto& c : report["checks"]) {
+      const std::string name = c["name"];
+      if (name == "tube_part_steel" || name == "inlet_fitting" || name == "outlet_fitting" ||
+          name == "tube_in_block") {
+        if (c["pass"].get<bool>()) continue;
+        ++failed;
+        EXPECT_TRUE(c.contains("at")) << c.dump();
+        EXPECT_FALSE(c.value("channel", "").empty()) << c.dump();
+        if (name == "tube_part_steel") {
+          EXPECT_EQ(c["to"], "part");
+          EXPECT_LT(c["value"].get<double>(), 3.0);
+        }
+        if (name == "inlet_fitting" || name == "outlet_fitting") {
+          EXPECT_NE(c["to"].get<std::string>().find("face"), std::string::npos) << c.dump();
+        }
+      }
+    }
+    if (k.check.empty()) {
+      EXPECT_EQ(failed, 0) << k.name;
+    } else {
+      EXPECT_GT(failed, 0) << k.name;
+      bool named = false;
+      for (const auto& c : report["checks"])
+        named = named || (c["name"] == k.check && !c["pass"].get<bool>()) ||
+                (k.check == "inlet_fitting" &&
+                 (c["name"] == "outlet_fitting" || c["name"] == "tube_in_block") &&
+                 !c["pass"].get<bool>());
+      EXPECT_TRUE(named) << k.name;
+      EXPECT_NE(r.err.find(k.check == "inlet_fitting" ? "fitting" : k.check), std::string::npos)
+          << r.err;
+    }
+  }
 }
