@@ -69,20 +69,19 @@ BendSequenceResult bend_sequence(const TubePath& path, bool from_start,
   // Gaps are measured up to one OD: search that far beyond the larger need.
   const double reach = head_need + o.od_mm;
   // Cells twice the reach, marched a reach at a time: every sample within reach of the stock's
-  // line lies in the 27 cells round one of the marched points.
+  // line lies in the 27 cells round one of the marched points. Only what is bent already is in
+  // the grid and its box, added as the head passes it: the stock is searched only as far as the
+  // bent part reaches.
   CellGrid grid(2.0 * reach);
   Eigen::AlignedBox3d box;
-  for (size_t i = 0; i < n; ++i) {
-    grid.insert(p[i], i);
-    box.extend(p[i]);
-  }
-  box.min().array() -= reach;
-  box.max().array() += reach;
   const std::vector<double> starts = bend_starts(lra, from_start);
   std::vector<size_t> seen(n, std::numeric_limits<size_t>::max());
 
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 1; i + 1 < n; ++i) {
+    grid.insert(p[i - 1], i - 1);
+    box.extend(p[i - 1] - Vec3::Constant(reach));
+    box.extend(p[i - 1] + Vec3::Constant(reach));
     const double stock = length - u[i];  // straight stock still behind the head
     const double march = std::min(stock + reach, exit_along(box, p[i], t[i]));
     double worst = std::numeric_limits<double>::infinity();
@@ -90,7 +89,7 @@ BendSequenceResult bend_sequence(const TubePath& path, bool from_start,
     bool head = false;
     auto visit = [&](const std::vector<size_t>& cell) {
       for (size_t j : cell) {
-        if (j >= i || seen[j] == i) continue;  // only what is bent already, once per place
+        if (seen[j] == i) continue;  // once per place
         seen[j] = i;
         const Vec3 d = p[j] - p[i];
         const double along = d.dot(t[i]);

@@ -42,8 +42,9 @@ struct BendSequenceResult {
 /// (`from_start`) or its end, and measures at each place the bent part against the straight stock
 /// still behind the head (the rest of the cut length) and the head's envelope. The first place
 /// whose gap is negative is reported, with its bend; else the least gap over the whole pass.
-/// Linear in the tube's length for a tube of bounded extent: a grid of the samples, and each
-/// place's stock searched only within the tube's bounding box.
+/// A grid of the samples bent so far, and each place's stock searched only within their bounding
+/// box: for a flat spiral about L^1.25 in its length L (each place's stock crosses the part bent;
+/// tests/bench/checks_bench.cpp).
 BendSequenceResult bend_sequence(const TubePath& path, bool from_start,
                                  const BendSequenceOptions& options);
 

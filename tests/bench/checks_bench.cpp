@@ -74,6 +74,21 @@ void BM_TubeChecks(benchmark::State& state) {
 }
 BENCHMARK(BM_TubeChecks)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
+// The bend sequence alone, from both ends: each head place marches its stock across the tube's
+// extent, which grows as the square root of a flat spiral's length.
+void BM_BendSequenceBothEnds(benchmark::State& state) {
+  spiralcool::FreeformOptions fo;
+  fo.min_clr_mm = 36;
+  fo.tolerance_mm = 0.5;
+  const spiralcool::TubePath path =
+      spiralcool::fit_freeform(spiral(1000.0 * static_cast<double>(state.range(0))), fo).path;
+  spiralcool::BendSequenceOptions bs;
+  bs.od_mm = 12;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(spiralcool::choose_bend_end(path, spiralcool::BendFrom::kAuto, bs));
+}
+BENCHMARK(BM_BendSequenceBothEnds)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
