@@ -132,8 +132,13 @@ std::vector<Check> block_fit_checks(const std::string& channel, const TubePath& 
     }
   }
   Check c = Check::at_most("tube_in_block", worst, 0.0, 1e-6);
-  out.push_back(
-      c.on(channel).near(at, face.empty() ? "the block" : "beyond the " + face + " face"));
+  c.on(channel);
+  // A place only where some of it lies outside.
+  if (worst > 0)
+    c.near(at, "beyond the " + face + " face");
+  else
+    c.to = "the block";
+  out.push_back(c);
   return out;
 }
 
