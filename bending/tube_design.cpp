@@ -210,7 +210,14 @@ std::vector<TubeAlternative> alternatives(const std::vector<Vec3>& axis, const T
 }  // namespace
 
 void replace_path(TubeDesign& t, TubePath path, const TubeOptions& o) {
+  const size_t before = t.fit.path.bends();
   t.fit.path = o.max_angle_deg < 180 ? split_large_bends(path, o.max_angle_deg) : std::move(path);
+  // The alternatives were fitted to the axis alone: they get the bends the new path added (the
+  // legs', the same arcs whichever way the axis is bent), so that each promises the tube made.
+  const size_t after = t.fit.path.bends();
+  for (TubeAlternative& a : t.alternatives)
+    a.bends =
+        after >= before ? a.bends + (after - before) : a.bends - std::min(a.bends, before - after);
   t.fit.lra = lra_from_path(t.fit.path);
   t.machine = machine_table(t.fit.lra, o.machine);
   t.checks = tube_checks(t.fit, o);

@@ -71,7 +71,8 @@ TubePath split_large_bends(const TubePath& path, double max_angle_deg);
 TubeDesign design_tube(const std::vector<Vec3>& axis, const TubeOptions& options);
 
 /// The tube made along another path — the fitted axis with its legs spliced on — keeping the fit's
-/// measured deviation: LRA and machine tables and the checks recomputed from the new path.
+/// measured deviation: LRA and machine tables and the checks recomputed from the new path, and
+/// each alternative's bends counted with the bends the new path adds (the legs').
 /// \throw InputError as lra_from_path().
 void replace_path(TubeDesign& tube, TubePath path, const TubeOptions& options);
 

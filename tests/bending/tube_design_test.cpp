@@ -98,3 +98,19 @@ TEST(TubeDesign, MaxAngleIsHonouredByTheDesign) {
   EXPECT_GT(capped.fit.path.bends(), free.fit.path.bends());
   EXPECT_NEAR(capped.fit.lra.cut_length_mm, free.fit.lra.cut_length_mm, 1e-6);
 }
+
+TEST(TubeDesign, AlternativesCountTheBendsTheLegsAdd) {
+  // An alternative fitted to the axis alone promises its bends; once legs add two bends to the
+  // tube, it promises two more: the tube it would make.
+  TubeDesign t;
+  t.fit.path.points = {Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(100, 100, 0)};
+  t.fit.path.clr = {0, 36, 0};
+  t.alternatives.push_back({"process", 0, "free-form", 10, 0.2});
+  TubePath with_legs;
+  with_legs.points = {Vec3(0, -100, 0), Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(100, 100, 0),
+                      Vec3(200, 100, 0)};
+  with_legs.clr = {0, 36, 36, 36, 0};
+  replace_path(t, with_legs, TubeOptions());
+  EXPECT_EQ(t.fit.path.bends(), 3u);
+  EXPECT_EQ(t.alternatives[0].bends, 12u);
+}
