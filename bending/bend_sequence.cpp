@@ -82,7 +82,8 @@ BendSequenceResult bend_sequence(const TubePath& path, bool from_start,
     grid.insert(p[i - 1], i - 1);
     box.extend(p[i - 1] - Vec3::Constant(reach));
     box.extend(p[i - 1] + Vec3::Constant(reach));
-    const double stock = length - u[i];  // straight stock still behind the head
+    // Straight stock still behind the head: the rest of the tube and the allowance at its far end.
+    const double stock = length - u[i] + (from_start ? o.tail_mm : o.grip_mm);
     const double march = std::min(stock + reach, exit_along(box, p[i], t[i]));
     double worst = std::numeric_limits<double>::infinity();
     size_t worst_j = 0;
@@ -94,10 +95,12 @@ BendSequenceResult bend_sequence(const TubePath& path, bool from_start,
         const Vec3 d = p[j] - p[i];
         const double along = d.dot(t[i]);
         if (along <= 0) continue;  // in front of the head: the bent part's own side
-        const double on = std::min(along, stock);
-        const double need = along <= head_length ? head_need : stock_need;
+        // Inside the head's length, to the head's axis; beyond it, to the stock (which ends).
+        const bool in_head = along <= head_length;
+        const double on = in_head ? along : std::min(along, stock);
+        const double need = in_head ? head_need : stock_need;
         const double gap = (d - on * t[i]).norm() - need;
-        if (gap < worst) worst = gap, worst_j = j, head = along <= head_length;
+        if (gap < worst) worst = gap, worst_j = j, head = in_head;
       }
       return false;
     };

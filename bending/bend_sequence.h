@@ -24,6 +24,9 @@ struct BendSequenceOptions {
   double head_radius_mm = 0;
   double head_length_mm = 0;
   double sample_mm = 1.0;  ///< the head's positions and the bent part's samples along the tube
+  /// The cut length's allowances beyond the tube's ends (MachineOptions): the one at the end bent
+  /// last is stock behind the head too.
+  double grip_mm = 0, tail_mm = 0;
 };
 
 struct BendSequenceResult {

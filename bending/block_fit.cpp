@@ -34,6 +34,17 @@ TubePath reversed(const TubePath& p) {
           std::vector<double>(p.clr.rbegin(), p.clr.rend())};
 }
 
+/// The block less the tube's radius on every side: where its centre line may go with its wall
+/// inside.
+std::array<double, 6> wall_box(const BlockFitOptions& o) {
+  std::array<double, 6> b = o.block;
+  for (int k = 0; k < 3; ++k) {
+    b[k] += 0.5 * o.od_mm;
+    b[k + 3] -= 0.5 * o.od_mm;
+  }
+  return b;
+}
+
 std::vector<double> lengths_along(const std::vector<Vec3>& s) {
   std::vector<double> u(s.size(), 0.0);
   for (size_t i = 1; i < s.size(); ++i) u[i] = u[i - 1] + (s[i] - s[i - 1]).norm();
@@ -53,7 +64,10 @@ TubeEndFit tube_end_fit(const TubePath& path, bool outlet, const BlockFitOptions
   const Vec3 end = q.points.back(), corner = q.points[n];
   const double tangent = n ? q.clr[n] * half_turn_tan(q.points[n - 1], corner, end) : 0.0;
   const double straight_from = u.back() - ((end - corner).norm() - tangent);
-  if (outside_by(end, o.block) <= 0) return f;  // ends inside the block: no fitting outside
+  if (outside_by(end, o.block) <= 0) {  // ends inside the block: no fitting outside
+    f.exit = end;
+    return f;
+  }
   size_t k = s.size() - 1;
   while (k > 0 && outside_by(s[k - 1], o.block) > 0) --k;
   if (k == 0) {  // the whole tube outside
@@ -81,8 +95,9 @@ TubeEndFit tube_end_fit(const TubePath& path, bool outlet, const BlockFitOptions
   size_t from = 0;
   for (size_t i = 0; i < s.size() && u[i] < straight_from; ++i)
     if (outside_by(s[i], o.block) <= 0) from = i;
+  const std::array<double, 6> wall = wall_box(o);
   for (size_t i = from + 1; i < s.size(); ++i)
-    if (0.5 * (u[i - 1] + u[i]) < straight_from && outside_by(0.5 * (s[i - 1] + s[i]), o.block) > 0)
+    if (0.5 * (u[i - 1] + u[i]) < straight_from && outside_by(0.5 * (s[i - 1] + s[i]), wall) > 0)
       f.bent_outside_mm += u[i] - u[i - 1];
   f.straight_out_mm = f.in_bend ? 0.0 : (end - f.exit).norm();
   f.ok = !f.in_bend && f.off_square_deg <= o.square_deg && f.bent_outside_mm <= 1e-6 &&
@@ -109,26 +124,31 @@ std::vector<Check> block_fit_checks(const std::string& channel, const TubePath& 
     c.pass = f.ok;
     out.push_back(c.on(channel).near(f.exit, what));
   }
-  // Between the two crossings every sample inside.
+  // Between where the centre line enters the block and where it leaves it, the wall inside,
+  // but for OD/2 at each crossing, where the wall crosses the face with it.
   const std::vector<Vec3> s = sample_path(path, lra_from_path(path), o.sample_mm);
+  const std::vector<double> u = lengths_along(s);
   size_t first = 0, last = s.size();
   while (first < s.size() && outside_by(s[first], o.block) > 0) ++first;
   while (last > first && outside_by(s[last - 1], o.block) > 0) --last;
+  const double from = first < s.size() ? u[first] + 0.5 * o.od_mm : u.back();
+  const double to = last > first ? u[last - 1] - 0.5 * o.od_mm : 0.0;
+  const std::array<double, 6> wall = wall_box(o);
   double worst = 0;
   Vec3 at = s.front();
   std::string face;
-  if (first == s.size()) {  // nothing inside at all
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (u[i] < from - 1e-9 || u[i] > to + 1e-9) continue;
+    std::string f;
+    const double d = outside_by(s[i], wall, &f);
+    if (d > worst) worst = d, at = s[i], face = f;
+  }
+  if (first == s.size()) {  // never in the block: how near it comes
     worst = std::numeric_limits<double>::infinity();
     for (const Vec3& p : s) {
       std::string f;
       const double d = outside_by(p, o.block, &f);
       if (d < worst) worst = d, at = p, face = f;
-    }
-  } else {
-    for (size_t i = first; i < last; ++i) {
-      std::string f;
-      const double d = outside_by(s[i], o.block, &f);
-      if (d > worst) worst = d, at = s[i], face = f;
     }
   }
   Check c = Check::at_most("tube_in_block", worst, 0.0, 1e-6);

@@ -43,16 +43,20 @@ PartHeat part_heat(double volume_mm3, const PlasticMaterial& m, bool latent, dou
   return h;
 }
 
+double coolant_rise_at(double power_w, double flow_lpm, double water_c) {
+  const Water w = water_at(water_c);
+  return power_w / (w.density * flow_lpm / 60000.0 * w.specific_heat);
+}
+
 CoolantRise coolant_rise(double power_w, double flow_lpm, double inlet_c) {
-  const double flow_m3_s = flow_lpm / 60000.0;
   CoolantRise r;
-  r.mean_c = inlet_c;
-  for (int pass = 0; pass < 2; ++pass) {
-    const Water w = water_at(r.mean_c);
-    r.rise_c = power_w / (w.density * flow_m3_s * w.specific_heat);
-    // Water's properties are known 10–60 °C: a mean past that is taken at its end.
-    r.mean_c = std::clamp(inlet_c + 0.5 * r.rise_c, 10.0, 60.0);
-  }
+  r.mean_c = inlet_c + 0.5 * coolant_rise_at(power_w, flow_lpm, inlet_c);
+  if (r.mean_c > 60.0)
+    throw InputError("[process] coolant_temp: the water would warm to a mean of " +
+                     short_number(r.mean_c, 3) +
+                     " °C, beyond 60 °C where its properties are known; lower coolant_temp or "
+                     "raise the flow");
+  r.rise_c = coolant_rise_at(power_w, flow_lpm, r.mean_c);
   return r;
 }
 
@@ -62,25 +66,37 @@ DeltaTMap delta_t_map(const Mesh& part, const std::vector<std::vector<Vec3>>& li
   const size_t nv = part.n_vertices();
   m.delta_t_c.assign(nv, std::numeric_limits<double>::quiet_NaN());
   m.judged.assign(nv, 0);
-  PointCloud cloud;
-  for (const auto& line : lines)
+  if (nv == 0) return m;
+  // Per half, its centre-line points (sampled every sample_mm) in a tree, and each point's own
+  // nearest approach to the part: l_A there.
+  int halves = 1;
+  for (int h : o.line_half) halves = std::max(halves, h + 1);
+  for (int h : o.surface_half) halves = std::max(halves, h + 1);
+  std::vector<PointCloud> clouds(static_cast<size_t>(halves));
+  for (size_t li = 0; li < lines.size(); ++li) {
+    const std::vector<Vec3>& line = lines[li];
+    std::vector<Vec3>& pts = clouds[li < o.line_half.size() ? o.line_half[li] : 0].pts;
     for (size_t i = 0; i + 1 < line.size(); ++i) {
       const int k =
           std::max(1, static_cast<int>(std::ceil((line[i + 1] - line[i]).norm() / o.sample_mm)));
       for (int j = 0; j < k; ++j)
-        cloud.pts.push_back(line[i] + (line[i + 1] - line[i]) * (static_cast<double>(j) / k));
-      if (i + 2 == line.size()) cloud.pts.push_back(line.back());
+        pts.push_back(line[i] + (line[i + 1] - line[i]) * (static_cast<double>(j) / k));
+      if (i + 2 == line.size()) pts.push_back(line.back());
     }
-  if (cloud.pts.empty() || nv == 0) return m;
-  // Each channel point's own nearest approach to the part: l_A there.
+  }
   const ClosestPointQuery on_part(part);
-  std::vector<double> wall_a(cloud.pts.size());
-  for (size_t i = 0; i < cloud.pts.size(); ++i)
-    wall_a[i] = on_part.closest(cloud.pts[i]).distance - 0.5 * o.bore_mm;
-  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  tree.buildIndex();
+  std::vector<std::vector<double>> wall_a(clouds.size());
+  std::vector<std::unique_ptr<PointTree>> trees(clouds.size());
+  for (size_t h = 0; h < clouds.size(); ++h) {
+    for (const Vec3& c : clouds[h].pts)
+      wall_a[h].push_back(on_part.closest(c).distance - 0.5 * o.bore_mm);
+    if (clouds[h].pts.empty()) continue;
+    trees[h] =
+        std::make_unique<PointTree>(3, clouds[h], nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    trees[h]->buildIndex();
+  }
   PointCloud near_cloud;
-  near_cloud.pts = o.judged_near;
+  near_cloud.pts = o.surface_points;
   std::unique_ptr<PointTree> near_tree;
   if (!near_cloud.pts.empty()) {
     near_tree =
@@ -92,12 +108,24 @@ DeltaTMap delta_t_map(const Mesh& part, const std::vector<std::vector<Vec3>>& li
   size_t above = 0;
   for (auto v : part.vertices()) {
     const Vec3& x = part.point(v);
+    // Its half, and whether it is judged, from its nearest working-surface point.
+    size_t half = 0;
+    bool judged = false;
+    if (near_tree) {
+      unsigned s = 0;
+      const double d2 = nearest_squared(*near_tree, x, &s);
+      if (s < o.surface_half.size()) half = static_cast<size_t>(o.surface_half[s]);
+      judged = d2 <= within2 && s < o.surface_judged.size() && o.surface_judged[s];
+    }
+    if (!trees[half]) {
+      if (judged) ++m.judged_without_channel;
+      continue;
+    }
     unsigned idx = 0;
-    const double d2 = nearest_squared(tree, x, &idx);
-    const double l = std::sqrt(d2) - 0.5 * o.bore_mm;
-    const double dt = std::max(0.0, o.kelvin_per_mm * (l - wall_a[idx]));
+    const double l = std::sqrt(nearest_squared(*trees[half], x, &idx)) - 0.5 * o.bore_mm;
+    const double dt = std::max(0.0, o.kelvin_per_mm * (l - wall_a[half][idx]));
     m.delta_t_c[v.idx()] = dt;
-    if (!near_tree || nearest_squared(*near_tree, x) > within2) continue;
+    if (!judged) continue;
     m.judged[v.idx()] = 1;
     ++m.judged_count;
     sum += dt;

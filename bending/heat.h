@@ -30,13 +30,17 @@ double part_volume_mm3(const Mesh& part, bool closed, double thickness_mm);
 PartHeat part_heat(double volume_mm3, const PlasticMaterial& plastic, bool latent,
                    double cycle_time_s);
 
-/// The coolant's rise through a channel carrying `power_w` at `flow_lpm`: Q̇ / (ρ·V̇·c_p), water
-/// taken at the mean bulk temperature inlet + rise/2 (one fixed-point pass from the inlet,
-/// within water's 10–60 °C).
+/// The coolant's rise through a channel carrying `power_w` at `flow_lpm`: Q̇ / (ρ·V̇·c_p) with
+/// water's ρ and c_p at `water_c`.
+double coolant_rise_at(double power_w, double flow_lpm, double water_c);
+
+/// The rise with water taken at the mean bulk temperature: one fixed-point pass — the rise at
+/// the inlet temperature gives the mean inlet + rise/2, and the rise is taken again there.
 struct CoolantRise {
   double rise_c = 0;
-  double mean_c = 0;  ///< the mean bulk temperature the water's properties were taken at
+  double mean_c = 0;  ///< the mean bulk temperature the second pass took water's properties at
 };
+/// 	hrow InputError when that mean lies above 60 °C, beyond water's known properties.
 CoolantRise coolant_rise(double power_w, double flow_lpm, double inlet_c);
 
 struct DeltaTMapOptions {
@@ -44,9 +48,16 @@ struct DeltaTMapOptions {
   double kelvin_per_mm = 0;
   double bore_mm = 10;  ///< D: distances are to the channel's wall
   double sample_mm = 1.0;
-  /// Judged: the vertices within `judged_within_mm` of one of `judged_near` (the working
-  /// surfaces' points a channel is meant to reach); the others are mapped but not judged.
-  std::vector<Vec3> judged_near;
+  /// The working surfaces' points, each with its mould half (`surface_half`, any small integer)
+  /// and whether a channel is meant to reach it (`surface_judged`: farther than W/2 from its
+  /// boundary). Each part vertex belongs to the half of its nearest surface point and is measured
+  /// only against that half's centre lines (`line_half`): heat leaves a face of the part through
+  /// the steel on its own side. It is judged when that point is one a channel is meant to reach
+  /// and lies within `judged_within_mm`.
+  std::vector<Vec3> surface_points;
+  std::vector<int> surface_half;
+  std::vector<char> surface_judged;
+  std::vector<int> line_half;  ///< per centre line; empty: all in half 0
   double judged_within_mm = 0;
 };
 
@@ -58,9 +69,10 @@ struct DeltaTMap {
   double mean_c = 0;              ///< over the judged vertices
   double share_above = 0;         ///< of the judged vertices, the share above `limit_c`
   size_t judged_count = 0;
+  size_t judged_without_channel = 0;  ///< judged vertices whose half has no channel at all
 };
 
-/// Eq. 1 at every part vertex x: with c the nearest centre-line point of any channel,
+/// Eq. 1 at every part vertex x: with c the nearest centre-line point of its half's channels,
 /// l(x) = |x − c| − D/2 and l_A(c) = dist(c, part) − D/2, ΔT(x) = kelvin_per_mm·(l(x) − l_A(c)):
 /// how much warmer the mould surface at x runs than right over the channel. `limit_c` only sets
 /// share_above.

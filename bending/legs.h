@@ -28,7 +28,8 @@ struct LegOptions {
   double step_mm = 1.0;           ///< sampling of the leg's centre line
   double heading_mm = 2.0;        ///< the end's heading: differences over this much axis
   double stub_mm =
-      20.0;  ///< straight beyond the block's face, for the fitting ([mold] fitting_length)
+      20.0;          ///< straight beyond the block's face, for the fitting ([mold] fitting_length)
+  double od_mm = 0;  ///< the tube's outer diameter: a square leg's turns keep their wall inside
 };
 
 struct Leg {

@@ -89,8 +89,10 @@ std::vector<Check> tube_checks(const TubeFit& fit, const TubeOptions& o) {
   if (freeform) add("tube_min_clr", path.bends() ? lra.min_clr_mm : min_clr, min_clr, true);
   add("tube_min_straight", std::isfinite(shortest) ? shortest : clamp, clamp, true);
   if (!freeform && lra.rows.size() > 1) {
-    add("tube_grip", lra.rows.front().l, o.rotary.grip_mm, true);
-    add("tube_tail", lra.rows.back().l, o.rotary.tail_mm, true);
+    // In the machine's order: bent from the outlet, the grip is on the path's last straight.
+    const bool from_start = o.machine.from_start;
+    add("tube_grip", (from_start ? lra.rows.front() : lra.rows.back()).l, o.rotary.grip_mm, true);
+    add("tube_tail", (from_start ? lra.rows.back() : lra.rows.front()).l, o.rotary.tail_mm, true);
   }
   add("tube_tolerance", fit.max_deviation_mm, o.tolerance(), false);
   // Every place that breaks a limit, so the shop sees where: a bend at its intersection point, a

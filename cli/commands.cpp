@@ -373,7 +373,9 @@ PartPipelineOptions part_options(const Job& job) {
   o.block_margin_mm = job.block_margin_mm;
   // A leg turns out of the back at the bender's radius and leaves square: that much room, and
   // an OD, behind the channels.
-  o.back_room_mm = bend_radius_mm(tube_options(job)) + job.tube_od_mm;
+  // A channel may stand off outward by max_standoff (auto: half the bend radius) first.
+  const double radius = bend_radius_mm(tube_options(job));
+  o.back_room_mm = radius + job.tube_od_mm + job.max_standoff_mm.value_or(0.5 * radius);
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
   o.keep_outs = keep_outs(job);
   return o;
@@ -404,6 +406,7 @@ ChannelTubesOptions channel_tubes_options(const Job& job, const PartDesign& d,
   o.tube = tube_options(job);
   o.legs.block = d.block;
   o.legs.stub_mm = job.fitting_length_mm;
+  o.legs.od_mm = job.tube_od_mm;
   // Legs are exact arcs, not fitted: at the bender's own radius.
   o.legs.bend_radius_mm = bend_radius_mm(o.tube);
   // Between the two turns of a two-arc leg, a rotary-draw bender needs its clamp length; a
@@ -702,12 +705,14 @@ std::vector<CoolantFlow> coolant_flows(const Job& job, size_t n, Channel channel
     try {
       f.flow = tube_flow(c.tube.fit.path, fo);
       if (heat_w && i < heat_w->size()) {
+        // One fixed-point pass: the rise at the inlet's water gives the mean bulk temperature;
+        // the flow and the rise are both taken again there.
         f.heat_w = (*heat_w)[i];
-        CoolantRise rise = coolant_rise(*f.heat_w, f.flow.flow_lpm, job.coolant_temp_c);
         FlowOptions mean = fo;
-        mean.coolant_temp_c = f.water_c = rise.mean_c;
+        mean.coolant_temp_c = f.water_c =
+            coolant_rise(*f.heat_w, f.flow.flow_lpm, job.coolant_temp_c).mean_c;
         f.flow = tube_flow(c.tube.fit.path, mean);
-        f.rise_c = coolant_rise(*f.heat_w, f.flow.flow_lpm, job.coolant_temp_c).rise_c;
+        f.rise_c = coolant_rise_at(*f.heat_w, f.flow.flow_lpm, f.water_c);
       }
     } catch (const InputError& e) {
       throw InputError(std::string("[process] ") + e.what());
@@ -727,6 +732,7 @@ std::vector<CoolantFlow> coolant_flows(const Job& job, size_t n, Channel channel
 struct HeatShares {
   PartHeat part;
   std::vector<double> covered_mm2, heat_w;  ///< per channel
+  std::string shared_by;
 };
 
 HeatShares heat_shares(const Job& job, const LoadedPart& part, const PartDesign& d) {
@@ -746,20 +752,38 @@ HeatShares heat_shares(const Job& job, const LoadedPart& part, const PartDesign&
   }
   double total = 0;
   for (double a : h.covered_mm2) total += a;
-  for (double a : h.covered_mm2) h.heat_w.push_back(total > 0 ? h.part.power_w * a / total : 0.0);
+  // No channel covers anything: the heat still has to go, shared by the channels' lengths.
+  h.shared_by = "covered working-surface area per channel";
+  std::vector<double> weight = h.covered_mm2;
+  if (!(total > 0)) {
+    h.shared_by = "channel length (no channel covers its surface)";
+    weight.clear();
+    total = 0;
+    for (const ChannelAxis& c : d.channels) {
+      weight.push_back(polyline_length(c.points));
+      total += weight.back();
+    }
+  }
+  for (double a : weight) h.heat_w.push_back(total > 0 ? h.part.power_w * a / total : 0.0);
   return h;
 }
 
 /// The paper's Eq. 1 on the part, locally (bending/heat.h), for maps/part_delta_t.svg,
 /// part_delta_t.ply and the `mold_delta_t` check: judged where a working surface is meant to be
 /// covered (its points farther than W/2 from its boundary, within l_m + W/4 of the part).
+/// Eq. 1's c_p: the plastic's, or with [process] latent_heat the effective c_p + latent /
+/// (T_melt − T_eject).
+double eq1_specific_heat(const Job& job) {
+  const PlasticMaterial& pl = job.plastic;
+  const double melt_drop = pl.melt_temp - pl.eject_temp.value_or(pl.melt_temp);
+  return pl.specific_heat + (job.latent_heat && melt_drop > 0 ? pl.latent_heat / melt_drop : 0.0);
+}
+
 DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign& d,
                        const Tubes& tubes) {
   const PlasticMaterial& pl = job.plastic;
   const double melt_drop = pl.melt_temp - pl.eject_temp.value_or(pl.melt_temp);
-  // c_p, or with [process] latent_heat the effective c_p + latent / (T_melt − T_eject).
-  const double cp =
-      pl.specific_heat + (job.latent_heat && melt_drop > 0 ? pl.latent_heat / melt_drop : 0.0);
+  const double cp = eq1_specific_heat(job);
   DeltaTMapOptions o;
   const double factor_per_m = pl.density * cp * (0.5 * job.thickness_mm * 1e-3) /
                               (job.cycle_time_s * job.mold.conductivity);
@@ -767,12 +791,31 @@ DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign&
   o.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
   const double W = d.rules.pitch_mm;
   o.judged_within_mm = d.rules.depth_mm + 0.25 * W;
-  for (const WorkingSurface& s : d.surfaces)
-    for (auto v : s.mesh.vertices())
-      if (s.design.bdm.distance[v.idx()] > 0.5 * W) o.judged_near.push_back(s.mesh.point(v));
+  // The halves by name: a part vertex is measured against the tubes of its own side.
+  std::vector<std::string> halves;
+  auto half_of = [&](const std::string& half) {
+    const auto it = std::find(halves.begin(), halves.end(), half);
+    if (it != halves.end()) return static_cast<int>(it - halves.begin());
+    halves.push_back(half);
+    return static_cast<int>(halves.size() - 1);
+  };
+  for (const WorkingSurface& s : d.surfaces) {
+    const int h = half_of(s.half);
+    for (auto v : s.mesh.vertices()) {
+      o.surface_points.push_back(s.mesh.point(v));
+      o.surface_half.push_back(h);
+      o.surface_judged.push_back(s.design.bdm.distance[v.idx()] > 0.5 * W);
+    }
+  }
   std::vector<std::vector<Vec3>> lines;
-  for (const TubeDesign& t : tubes.designs)
+  for (size_t i = 0; i < tubes.designs.size(); ++i) {
+    const TubeDesign& t = tubes.designs[i];
     lines.push_back(sample_path(t.fit.path, t.fit.lra, 1.0));
+    std::string half;
+    for (const WorkingSurface& s : d.surfaces)
+      if (i < d.channel_surface.size() && s.name == d.channel_surface[i]) half = s.half;
+    o.line_half.push_back(half_of(half));
+  }
   return delta_t_map(part.mesh, lines, o, job.max_delta_t);
 }
 
@@ -810,12 +853,21 @@ void bend_sequence_checks(const Job& job, size_t n, Channel channel) {
   o.head_radius_mm = job.head_radius_mm;
   o.head_length_mm = job.head_length_mm;
   TubeOptions to = tube_options(job);
+  o.grip_mm = to.machine.grip_mm;
+  o.tail_mm = to.machine.tail_mm;
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
     const BendEndChoice choice = choose_bend_end(c.tube.fit.path, from, o);
     if (choice.from_start != c.tube.machine.from_start) {
+      // Turned round: the machine's table, and the grip and tail held at the ends it now has.
       to.machine.from_start = choice.from_start;
       c.tube.machine = machine_table(c.tube.fit.lra, to.machine);
+      std::vector<Check> ends;
+      for (const Check& k : tube_checks(c.tube.fit, to))
+        if (k.name == "tube_grip" || k.name == "tube_tail") ends.push_back(k);
+      for (Check& k : c.tube.checks)
+        for (const Check& e : ends)
+          if (k.name == e.name && !k.at) k = e;
     }
     Check k = choice.check;
     c.tube.checks.push_back(k.on(c.id));
@@ -830,6 +882,7 @@ void block_fit_checks(const Job& job, const std::array<double, 6>& block, size_t
   BlockFitOptions o;
   o.block = block;
   o.fitting_length_mm = job.fitting_length_mm;
+  o.od_mm = job.tube_od_mm;
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
     for (Check& k : block_fit_checks(c.id, c.tube.fit.path, o)) c.tube.checks.push_back(k);
@@ -895,7 +948,8 @@ nlohmann::json flow_json(const CoolantFlow& f, double max_rise_c) {
                       {"coil_mm", r.coil_mm},
                       {"tightest_curvature_ratio", r.tightest_delta}};
   if (f.heat_w) j["heat_w"] = *f.heat_w;
-  if (f.rise_c) j["coolant_rise_c"] = *f.rise_c;
+  // Without a part (`bend`) the heat is unknown: the contract's key, as null.
+  j["coolant_rise_c"] = f.rise_c ? nlohmann::json(*f.rise_c) : nlohmann::json(nullptr);
   // What the flow would have to be for the rise to meet the limit (the rise goes as 1/flow).
   if (f.rise_c && *f.rise_c > 0) j["flow_for_max_rise_lpm"] = r.flow_lpm * *f.rise_c / max_rise_c;
   return j;
@@ -1017,15 +1071,21 @@ void write_outputs(const StagedDirectory& out, const Job& job, const LoadedPart&
                     {"latent_included", job.latent_heat},
                     {"per_cycle_j", heat.part.per_cycle_j},
                     {"power_w", heat.part.power_w},
-                    {"shared_by", "covered working-surface area per channel"}};
-  report["heat"]["mold_delta_t"] = {{"max_c", delta_t.max_c},
-                                    {"mean_c", delta_t.mean_c},
-                                    {"share_above_limit", delta_t.share_above},
-                                    {"limit_c", job.max_delta_t},
-                                    {"judged_vertices", delta_t.judged_count},
-                                    {"vertices", delta_t.delta_t_c.size()},
-                                    {"map", "maps/part_delta_t.svg"},
-                                    {"ply", "part_delta_t.ply"}};
+                    {"shared_by", heat.shared_by}};
+  report["heat"]["mold_delta_t"] = {
+      {"max_c", delta_t.max_c},
+      {"mean_c", delta_t.mean_c},
+      {"share_above_limit", delta_t.share_above},
+      {"limit_c", job.max_delta_t},
+      {"judged_vertices", delta_t.judged_count},
+      {"judged_without_channel", delta_t.judged_without_channel},
+      {"c_p_used", eq1_specific_heat(job)},
+      {"c_p", job.latent_heat ? "effective: c_p + latent / (T_melt - T_eject)"
+                              : "the plastic's c_p (sensible heat only)"},
+      {"judged_by", "each part vertex against the tubes of its own half"},
+      {"vertices", delta_t.delta_t_c.size()},
+      {"map", "maps/part_delta_t.svg"},
+      {"ply", "part_delta_t.ply"}};
   report["checks"].push_back(check_json(delta_t_check));
   write_file(out.file("report.json"), report.dump(2) + "\n");
   write_file(out.file("report.html"), report_html(report, page_files(out)));
@@ -1085,7 +1145,17 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
       coolant_flows(job, tubes.designs.size(), channel, &heat.heat_w);
   const DeltaTMap delta_t = mold_delta_t(job, part, design, tubes);
   Check delta_t_check = Check::at_most("mold_delta_t", delta_t.max_c, job.max_delta_t);
-  delta_t_check.near(delta_t.at, "part");
+  if (delta_t.judged_count == 0 && delta_t.judged_without_channel == 0) {
+    // Nothing a channel is meant to reach: not a pass.
+    delta_t_check.pass = false;
+    delta_t_check.to = "part: no vertex judged (no working surface to cool it)";
+  } else if (delta_t.judged_without_channel > 0) {
+    delta_t_check.pass = false;
+    delta_t_check.to = "part: " + std::to_string(delta_t.judged_without_channel) +
+                       " judged vertices have no channel in their half";
+  } else {
+    delta_t_check.near(delta_t.at, "part");
+  }
   clock.lap("flow_and_heat");
 
   const std::optional<TubeSuggestion> suggestion =

@@ -106,9 +106,31 @@ TEST(BendSequence, TheHeadsEnvelopeCatchesTheCoilBesideIt) {
   EXPECT_EQ(r.to, "the bending head");
   EXPECT_LT(r.gap_mm, 0.0);
   EXPECT_GT(r.gap_mm, 25.0 - 36.0 - 1.0);
-  // Shorter than the distance to the coil's nearest point ahead, the same head passes.
-  o.head_length_mm = 0;
+  // A slimmer head of 15 mm needs 21 mm, less than the pitch: it passes.
+  o.head_radius_mm = 15;
   EXPECT_TRUE(bend_sequence(helix(60, 25, 4), true, o).clear);
+}
+
+TEST(BendSequence, TheStockBehindTheHeadIncludesTheAllowanceAtTheFarEnd) {
+  // Bent from its start, the tube's last straight runs down x = 100 towards its first straight,
+  // which crosses that line 50 mm beyond the tube's end. The stock behind the head is the rest of
+  // the tube — it stops 50 mm short — plus the tail allowance: 200 mm of it reaches across.
+  TubePath p;
+  p.points = {Vec3(150, -100, 0), Vec3(50, -100, 0), Vec3(50, 100, 0), Vec3(100, 100, 0),
+              Vec3(100, -50, 0)};
+  p.clr = {0, 20, 20, 20, 0};
+  BendSequenceOptions o = tube();
+  EXPECT_TRUE(bend_sequence(p, true, o).clear);
+  o.tail_mm = 200;
+  const BendSequenceResult r = bend_sequence(p, true, o);
+  EXPECT_FALSE(r.clear);
+  EXPECT_EQ(r.to, "the stock");
+  EXPECT_EQ(r.bend, 3);
+  EXPECT_NEAR(r.at.y(), -100.0, 1e-6);  // on the first straight
+  // The grip allowance is at the other end: bent from the start it is not behind the head.
+  o.tail_mm = 0;
+  o.grip_mm = 200;
+  EXPECT_TRUE(bend_sequence(p, true, o).clear);
 }
 
 TEST(BendSequence, AStraightOrSingleBendTubeIsAlwaysClear) {

@@ -42,6 +42,7 @@ TEST(BlockFit, EndsThatLeaveSquareThroughTheirStraightsFitTheirFittings) {
   EXPECT_EQ(out.to, "the +z face");
   EXPECT_TRUE(named(c, "tube_in_block").pass);
   EXPECT_NEAR(named(c, "tube_in_block").value, 0.0, 1e-9);
+  EXPECT_FALSE(named(c, "tube_in_block").at.has_value());
   // Too short a straight for a 30 mm fitting.
   BlockFitOptions longer = cube();
   longer.fitting_length_mm = 30;
@@ -91,6 +92,23 @@ TEST(BlockFit, AnEndInsideTheBlockHasNoFitting) {
   const Check in = named(block_fit_checks("c", p, cube()), "inlet_fitting");
   EXPECT_FALSE(in.pass);
   EXPECT_NE(in.to.find("stays inside"), std::string::npos);
+  ASSERT_TRUE(in.at.has_value());
+  EXPECT_NEAR((*in.at - Vec3(80, 50, 50)).norm(), 0.0, 1e-9);  // at the end itself
+}
+
+TEST(BlockFit, TheWallMustStayInsideNotOnlyTheCentreLine) {
+  // A U whose centre line runs 2 mm above the bottom face: a 12 mm tube's wall is 4 mm through
+  // it; a 4 mm tube's stays inside.
+  const TubePath p =
+      path({{125, 50, 50}, {30, 50, 50}, {30, 50, 2}, {70, 50, 2}, {70, 50, 125}}, 10);
+  BlockFitOptions o = cube();
+  o.od_mm = 12;
+  const Check c = named(block_fit_checks("c", p, o), "tube_in_block");
+  EXPECT_FALSE(c.pass);
+  EXPECT_NEAR(c.value, 4.0, 1e-6);
+  EXPECT_EQ(c.to, "beyond the -z face");
+  o.od_mm = 4;
+  EXPECT_TRUE(named(block_fit_checks("c", p, o), "tube_in_block").pass);
 }
 
 }  // namespace

@@ -41,12 +41,17 @@ TEST(Heat, APlasticWithoutAnEjectionTemperatureIsRefused) {
 TEST(Heat, TheCoolantRisesByTheHeatOverItsHeatCapacityFlow) {
   // flow-and-heat.md: 4.4 kW into 42 l/min: 1.5 K; at water's 25 °C values (997.05 kg/m³,
   // 4181 J/(kg·K)) 4400 / (997.05 · 7e-4 · 4181) = 1.508 K.
+  EXPECT_NEAR(coolant_rise_at(4400, 42, 25), 4400 / (997.05 * 7e-4 * 4181), 0.003);
+  // The fixed-point pass: the inlet's rise sets the mean, the rise is taken again at that mean.
   const CoolantRise r = coolant_rise(4400, 42, 25);
+  EXPECT_NEAR(r.mean_c, 25 + 0.5 * coolant_rise_at(4400, 42, 25), 1e-12);
+  EXPECT_DOUBLE_EQ(r.rise_c, coolant_rise_at(4400, 42, r.mean_c));
   EXPECT_NEAR(r.rise_c, 1.508, 0.005);
-  EXPECT_NEAR(r.mean_c, 25 + 0.5 * r.rise_c, 1e-9);
   // Twice the flow, half the rise; no heat, no rise.
   EXPECT_NEAR(coolant_rise(4400, 84, 25).rise_c, 0.5 * r.rise_c, 0.002);
   EXPECT_EQ(coolant_rise(0, 6, 25).rise_c, 0.0);
+  // A mean past 60 °C, where water's properties are not known, is refused.
+  EXPECT_THROW(coolant_rise(20000, 2, 55), std::exception);
 }
 
 TEST(Heat, AClosedPartsVolumeIsWhatItEnclosesAnOpenOnesItsAreaTimesItsWall) {
@@ -76,7 +81,11 @@ TEST(Heat, EquationOneOnAPlateUnderStraightChannelsGivesThePapersHelmetValue) {
   m.kelvin_per_mm = 4.392e-3 * 170;
   m.bore_mm = 10;
   for (double x = 60; x <= 140; x += 5)
-    for (double y = 60; y <= 140; y += 5) m.judged_near.push_back({x, y, 12.7});
+    for (double y = 60; y <= 140; y += 5) {
+      m.surface_points.push_back({x, y, 12.7});
+      m.surface_half.push_back(0);
+      m.surface_judged.push_back(1);
+    }
   m.judged_within_mm = 13;
   const DeltaTMap map = delta_t_map(plate, lines, m, 10.0);
   const double expected = 4.392e-3 * 170 * (std::hypot(12.7, 10.0) - 12.7);
@@ -101,6 +110,45 @@ TEST(Heat, EquationOneOnAPlateUnderStraightChannelsGivesThePapersHelmetValue) {
   EXPECT_NEAR(gap.max_c, wide, 0.02);
   EXPECT_NEAR(gap.at.y(), 110, 1.01);
   EXPECT_GT(gap.share_above, 0.0);
+}
+
+TEST(Heat, EachFaceOfThePartIsMeasuredAgainstTheTubesOfItsOwnHalf) {
+  // A plate with channels above it (the cavity, half 0) and none below (the core, half 1): the
+  // vertices whose nearest working surface is the core's are judged without a channel, never
+  // measured through the plastic against the cavity's tubes.
+  ShapeOptions o;
+  o.jitter = 0;
+  o.edge_mm = 2.0;
+  const Mesh plate = make_square(100, o);
+  std::vector<std::vector<Vec3>> lines;
+  for (double y = 10; y < 100; y += 20) lines.push_back({{-50, y, 12.7}, {150, y, 12.7}});
+  DeltaTMapOptions m;
+  m.kelvin_per_mm = 1.0;
+  m.bore_mm = 10;
+  m.line_half.assign(lines.size(), 0);
+  for (double x = 0; x <= 100; x += 2)
+    for (double y = 0; y <= 100; y += 2) {
+      // The cavity's surface 12.7 mm above; the core's 12 mm below, over the plate's left half.
+      m.surface_points.push_back({x, y, 12.7});
+      m.surface_half.push_back(0);
+      m.surface_judged.push_back(1);
+      if (x < 50) {
+        m.surface_points.push_back({x, y, -12.0});
+        m.surface_half.push_back(1);
+        m.surface_judged.push_back(1);
+      }
+    }
+  m.judged_within_mm = 13;
+  const DeltaTMap map = delta_t_map(plate, lines, m, 10.0);
+  size_t left = 0;
+  for (auto v : plate.vertices()) left += plate.point(v).x() < 49;
+  EXPECT_GE(map.judged_without_channel, left);
+  EXPECT_GT(map.judged_count, 0u);
+  for (auto v : plate.vertices()) {
+    if (plate.point(v).x() < 49) {
+      EXPECT_TRUE(std::isnan(map.delta_t_c[v.idx()]));
+    }
+  }
 }
 
 }  // namespace

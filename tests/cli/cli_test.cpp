@@ -591,19 +591,20 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   // Every check passes but one: the tubes — legs included — are within the freeform bender's
   // limits (radius, straights, tolerance), their legs keep clear of every tube and the part and
   // leave square through the block, each bends clear from one end, and the water rises less than
-  // 3 °C at the paper's Re 10^5. Eq. 1 on the part finds one hot place, at the cavity's crown
-  // between the spiral's last turn and its pocket's short pass, just above the 10 °C limit: a real
-  // gap of the layout, reported with its place (a vertex or so of 33 000 judged).
+  // 3 °C at the paper's Re 10^5. Eq. 1 on the part, each face against its own half's tubes, finds
+  // the crowns hot where each spiral's last turn and its pocket's short pass leave a wide gap:
+  // a real gap of the layout, reported with its place (some 2 % of the judged vertices).
   for (const auto& c : report["checks"]) {
     if (c["name"] == "mold_delta_t") {
       EXPECT_GT(c["value"].get<double>(), 9.0);
-      EXPECT_LT(c["value"].get<double>(), 12.0);
+      EXPECT_LT(c["value"].get<double>(), 20.0);
       EXPECT_GT(c["at"][2].get<double>(), 140.0) << c.dump();  // at the crown
       continue;
     }
     EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
   }
-  EXPECT_LT(report["heat"]["mold_delta_t"]["share_above_limit"].get<double>(), 0.001);
+  EXPECT_LT(report["heat"]["mold_delta_t"]["share_above_limit"].get<double>(), 0.05);
+  EXPECT_EQ(report["heat"]["mold_delta_t"]["judged_without_channel"].get<int>(), 0);
   EXPECT_LT(report["heat"]["mold_delta_t"]["mean_c"].get<double>(), 2.59);  // Eq. 1's own W/2
   for (const char* name :
        {"coolant_rise", "bend_sequence", "inlet_fitting", "outlet_fitting", "tube_in_block"}) {
@@ -1450,17 +1451,54 @@ TEST(Cli, ASpiralBentFromItsOuterEndIsFoundAndAutoBendsItFromTheInnerOne) {
       EXPECT_GT(std::hypot((*c)["at"][0].get<double>(), (*c)["at"][1].get<double>()), 140.0);
       EXPECT_NE(r.err.find("bend_sequence"), std::string::npos) << r.err;
       EXPECT_EQ(report["channels"][0]["tube"]["bend_from"], "end");
+      // The bend named is one of the machine table's rows.
+      EXPECT_LT((*c)["bend"].get<int>(), count_lines(slurp(out / "tube_s_machine.csv")));
     } else {
       EXPECT_EQ(r.status, 0) << r.err;
       EXPECT_TRUE((*c)["pass"].get<bool>());
       EXPECT_EQ(report["channels"][0]["tube"]["bend_from"], "start");
-      // The machine table is the one of that end: its first feed is the LRA's first straight.
-      const std::string lra = slurp(out / "tube_s_lra.csv"),
-                        machine = slurp(out / "tube_s_machine.csv");
-      EXPECT_FALSE(lra.empty());
-      EXPECT_FALSE(machine.empty());
     }
   }
+  // Written outer end first, auto turns the machine round: bent from the path's end (the inner
+  // one), the machine's first feed is the LRA's last straight, and its last the LRA's first.
+  const fs::path outer = scratch() / "flat_spiral_outer.csv";
+  {
+    std::vector<std::string> rows;
+    std::istringstream in(flat_spiral_rows("s", 0));
+    for (std::string line; std::getline(in, line);) rows.push_back(line);
+    std::string csv = "channel,point,x,y,z\n";
+    for (size_t k = rows.size(); k-- > 0;) {
+      const std::string xyz = rows[k].substr(rows[k].find(',', 2) + 1);
+      csv += "s," + std::to_string(rows.size() - 1 - k) + "," + xyz + "\n";
+    }
+    write_text(outer, csv);
+  }
+  const fs::path job = scratch() / "bend_from_auto_outer.toml", out = scratch() / "auto_outer";
+  write_text(job, "[output]\nstep = false\ndrawings = false\n");
+  const Outcome r = run("bend " + outer.string() + " --job " + job.string() + " --out " +
+                        out.string() + " --od 12 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["channels"][0]["tube"]["bend_from"], "end");
+  auto column = [](const std::string& csv, int col) {
+    std::vector<double> v;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream f(line);
+      std::string cell;
+      for (int k = 0; k <= col; ++k) std::getline(f, cell, ',');
+      v.push_back(std::stod(cell));
+    }
+    return v;
+  };
+  const std::vector<double> l = column(slurp(out / "tube_s_lra.csv"), 1),
+                            y = column(slurp(out / "tube_s_machine.csv"), 1);
+  ASSERT_EQ(l.size(), y.size());
+  ASSERT_GE(l.size(), 3u);
+  EXPECT_NEAR(y.front(), l.back(), 1e-3);
+  EXPECT_NEAR(y.back(), l.front(), 1e-3);
 }
 
 TEST(Cli, TwoChannelsTooCloseAreFoundWithEachOtherAndPassOnceApart) {
