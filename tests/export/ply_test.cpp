@@ -117,3 +117,31 @@ TEST(Ply, NoSurfacesGiveAnEmptyButValidFile) {
   EXPECT_NE(ply.find("element face 0\n"), std::string::npos);
   EXPECT_EQ(ply.size(), ply.find("end_header\n") + 11);
 }
+
+TEST(Ply, ThePartsMapCarriesItsValueAndItsColourGreyWhereNotJudged) {
+  const Mesh m = make_disk(10.0, {2.0, 0.2, 1});
+  std::vector<double> values(m.n_vertices());
+  for (size_t i = 0; i < values.size(); ++i) values[i] = static_cast<double>(i);
+  values[1] = std::nan("");  // not judged
+  const std::string ply = part_map_ply(m, values, "delta_t", "test map");
+  EXPECT_NE(ply.find("comment test map\n"), std::string::npos);
+  EXPECT_NE(ply.find("element vertex " + std::to_string(m.n_vertices()) + "\n"), std::string::npos);
+  EXPECT_NE(ply.find("property double delta_t\n"), std::string::npos);
+  const size_t body = ply.find("end_header\n") + 11;
+  ASSERT_NE(body, std::string::npos + 11);
+  // Vertex records: 4 doubles and 3 colour bytes; then a face record of 1 + 3 × 4 bytes each.
+  EXPECT_EQ(ply.size(), body + m.n_vertices() * (4 * 8 + 3) + m.n_faces() * 13);
+  auto vertex = [&](size_t i, double& value, std::array<uint8_t, 3>& rgb) {
+    size_t at = body + i * 35 + 24;
+    value = get<double>(ply, at);
+    for (auto& c : rgb) c = get<uint8_t>(ply, at);
+  };
+  double v;
+  std::array<uint8_t, 3> rgb;
+  vertex(1, v, rgb);
+  EXPECT_TRUE(std::isnan(v));
+  EXPECT_EQ(rgb, (std::array<uint8_t, 3>{0xb0, 0xb0, 0xb0}));
+  vertex(0, v, rgb);
+  EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(rgb, (std::array<uint8_t, 3>{68, 1, 84}));  // viridis at the low end
+}
