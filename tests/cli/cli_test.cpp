@@ -841,17 +841,35 @@ TEST(Cli, RunHelmetWritesTheContractFiles) {
   EXPECT_NE(ply.find("property double bdm\n"), std::string::npos);
   EXPECT_NE(ply.find("property int region\n"), std::string::npos);
   // Same input, same output, on one core as on all of them (TBB sizes its pool to the CPUs it may
-  // use).
-  const fs::path again = scratch() / "run_helmet_again";
-  ASSERT_EQ(run("run helmet --out " + again.string(), "taskset -c 0 ").status, r.status);
-  EXPECT_EQ(slurp(out / "axes.csv"), slurp(again / "axes.csv"));
-  EXPECT_EQ(ply, slurp(again / "working_surfaces.ply"));
-  EXPECT_EQ(slurp(out / "tube_cavity-1_lra.csv"), slurp(again / "tube_cavity-1_lra.csv"));
-  for (const char* map : {"maps/cavity.svg", "maps/core.svg"}) {
-    const std::string svg = slurp(out / map);
-    EXPECT_NE(svg.find("<path d=\"M"), std::string::npos) << map;  // faces
-    EXPECT_EQ(svg, slurp(again / map)) << map;
+  // use), and from another working directory: every file written, byte for byte — report.json
+  // but for its measured stage times and the output directory it echoes.
+  const fs::path again = scratch() / "run_helmet_again", elsewhere = scratch() / "elsewhere";
+  fs::create_directories(elsewhere);
+  ASSERT_EQ(
+      run("run helmet --out " + again.string(), "cd " + elsewhere.string() + " && taskset -c 0 ")
+          .status,
+      r.status);
+  for (const char* map : {"maps/cavity.svg", "maps/core.svg"})
+    EXPECT_NE(slurp(out / map).find("<path d=\"M"), std::string::npos) << map;  // faces
+  size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = e.path().lexically_relative(out);
+    ASSERT_TRUE(fs::exists(again / rel)) << rel;
+    ++compared;
+    if (rel == "report.json") {
+      auto a = nlohmann::json::parse(slurp(e.path())),
+           b = nlohmann::json::parse(slurp(again / rel));
+      for (auto* j : {&a, &b}) {
+        j->erase("timing_ms");
+        (*j)["inputs"]["output"].erase("dir");
+      }
+      EXPECT_EQ(a, b);
+      continue;
+    }
+    EXPECT_TRUE(slurp(e.path()) == slurp(again / rel)) << rel;
   }
+  EXPECT_GT(compared, 25u);  // tables, STEP, drawings, maps, PLYs, CSVs, the reports
 }
 
 TEST(Cli, BadJobFilesAndPartsGiveOneLineAndNoOutput) {
