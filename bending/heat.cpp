@@ -84,7 +84,9 @@ DeltaTMap delta_t_map(const Mesh& part, const std::vector<std::vector<Vec3>>& li
       if (i + 2 == line.size()) pts.push_back(line.back());
     }
   }
-  const ClosestPointQuery on_part(part);
+  std::unique_ptr<ClosestPointQuery> own;
+  if (!o.part_query) own = std::make_unique<ClosestPointQuery>(part);
+  const ClosestPointQuery& on_part = o.part_query ? *o.part_query : *own;
   std::vector<std::vector<double>> wall_a(clouds.size());
   std::vector<std::unique_ptr<PointTree>> trees(clouds.size());
   for (size_t h = 0; h < clouds.size(); ++h) {

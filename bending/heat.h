@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/closest_point.h"
 #include "core/mesh/mesh.h"
 #include "core/mold/materials.h"
 
@@ -59,6 +60,8 @@ struct DeltaTMapOptions {
   std::vector<char> surface_judged;
   std::vector<int> line_half;  ///< per centre line; empty: all in half 0
   double judged_within_mm = 0;
+  /// A closest-point query of the part already built (the clearances' one), else one is built.
+  const ClosestPointQuery* part_query = nullptr;
 };
 
 struct DeltaTMap {

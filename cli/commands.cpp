@@ -25,6 +25,7 @@
 #include "cli/job_file.h"
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/mesh/closest_point.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mold/part_pipeline.h"
 #include "core/samples/parts.h"
@@ -780,7 +781,7 @@ double eq1_specific_heat(const Job& job) {
 }
 
 DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign& d,
-                       const Tubes& tubes) {
+                       const Tubes& tubes, const ClosestPointQuery& on_part) {
   const PlasticMaterial& pl = job.plastic;
   const double melt_drop = pl.melt_temp - pl.eject_temp.value_or(pl.melt_temp);
   const double cp = eq1_specific_heat(job);
@@ -791,6 +792,7 @@ DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign&
   o.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
   const double W = d.rules.pitch_mm;
   o.judged_within_mm = d.rules.depth_mm + 0.25 * W;
+  o.part_query = &on_part;
   // The halves by name: a part vertex is measured against the tubes of its own side.
   std::vector<std::string> halves;
   auto half_of = [&](const std::string& half) {
@@ -824,8 +826,10 @@ DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign&
 /// tube it concerns.
 template <class Channel>
 void tube_clearance_checks(const Job& job, const Mesh* part, const std::vector<KeepOut>& zones,
-                           size_t n, Channel channel) {
+                           size_t n, Channel channel,
+                           const ClosestPointQuery* part_query = nullptr) {
   TubeClearanceOptions o;
+  o.part_query = part_query;
   o.od_mm = job.tube_od_mm;
   o.min_tube_gap_mm = job.min_tube_gap_mm;
   o.min_steel_mm = job.min_steel_mm;
@@ -1136,14 +1140,17 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   };
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
-  tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), channel);
+  // One closest-point query on the part for the clearances and Eq. 1.
+  const ClosestPointQuery on_part(part.mesh);
+  tube_clearance_checks(job, &part.mesh, options.keep_outs, tubes.designs.size(), channel,
+                        &on_part);
   block_fit_checks(job, design.block, tubes.designs.size(), channel);
   bend_sequence_checks(job, tubes.designs.size(), channel);
   clock.lap("clearances");
   const HeatShares heat = heat_shares(job, part, design);
   const std::vector<CoolantFlow> flows =
       coolant_flows(job, tubes.designs.size(), channel, &heat.heat_w);
-  const DeltaTMap delta_t = mold_delta_t(job, part, design, tubes);
+  const DeltaTMap delta_t = mold_delta_t(job, part, design, tubes, on_part);
   Check delta_t_check = Check::at_most("mold_delta_t", delta_t.max_c, job.max_delta_t);
   if (delta_t.judged_count == 0 && delta_t.judged_without_channel == 0) {
     // Nothing a channel is meant to reach: not a pass.
