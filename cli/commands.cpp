@@ -208,6 +208,17 @@ int run_spiral(const SpiralFlags& f, const CommonFlags& common) {
   out.commit();
   console.progress("wrote " + f.out);
   for (const auto& c : d.checks) console.failed(c);
+  // A surface with no channel at all is not a design that passed, whatever its checks say (a
+  // coverage of nothing over nothing is 1): say why, region by region.
+  if (d.channels.empty()) {
+    std::string why;
+    for (const RegionOutcome& r : d.outcomes)
+      why += (why.empty() ? "" : "; ") + std::string("region ") + std::to_string(r.region) + " " +
+             r.status + (r.detail.empty() ? "" : " (" + r.detail + ")");
+    console.failure(f.surface + ": no channel fits (pitch " + short_number(f.pitch_mm) + " mm)" +
+                    (why.empty() ? ": no region to lay one in" : ": " + why));
+    return 1;
+  }
   return all_checks_pass(d) ? 0 : 1;
 }
 

@@ -22,6 +22,10 @@ void Console::suggestion(const std::string& what) const {
   if (!quiet_) std::cerr << "suggestion: " << what << "\n";
 }
 
+void Console::failure(const std::string& what) const {
+  if (!quiet_) std::cerr << "spiralcool: " << what << "\n";
+}
+
 void Console::summary(const std::string& text) const {
   if (!quiet_) std::cout << text << std::flush;
 }

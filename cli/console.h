@@ -22,6 +22,8 @@ class Console {
   /// "spiralcool: check NAME [on SURFACE] [(channel C)] failed: VALUE < LIMIT", unless quiet or
   /// the check passed. `surface` is empty for a bare surface or a tube.
   void failed(const Check& check, const std::string& surface = "") const;
+  /// A design that failed as a whole (no channel at all), on stderr like a failed check.
+  void failure(const std::string& what) const;
   /// `text` on stdout, unless quiet: the run's summary table.
   void summary(const std::string& text) const;
   /// The tube's failed checks, once per limit: a check at one place is in the report only.

@@ -1598,3 +1598,28 @@ TEST(Cli, ATubeThroughThePartAndABlockTooSmallForTheLegsAreFoundWhere) {
     }
   }
 }
+
+TEST(Cli, ASurfaceWithNoChannelAtAllIsExit1AndSaysWhy) {
+  // Legal but hopeless (issue 14): a pitch wider than the dome, and a single triangle. Both are
+  // written, and fail with one line naming the surface and each region's reason; a coverage of
+  // nothing over nothing does not pass for a design.
+  const fs::path tri = scratch() / "one_triangle.obj";
+  write_text(tri, "v 0 0 0\nv 100 0 0\nv 0 100 0\nf 1 2 3\n");
+  struct Case {
+    std::string surface, pitch;
+  };
+  for (const Case& c : {Case{"dome", "1e9"}, Case{tri.string(), "20"}}) {
+    const fs::path out = scratch() / "no_channel";
+    const Outcome r = run("spiral " + c.surface + " --pitch " + c.pitch + " --out " + out.string());
+    EXPECT_EQ(r.status, 1) << c.surface << r.err;
+    EXPECT_NE(r.err.find(c.surface + ": no channel fits"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("narrower than the margin"), std::string::npos) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_TRUE(report["channels"].empty());
+    // Quiet: the status says it alone.
+    const Outcome q =
+        run("spiral " + c.surface + " --pitch " + c.pitch + " --out " + out.string() + " -q");
+    EXPECT_EQ(q.status, 1);
+    EXPECT_EQ(q.err.find("no channel fits"), std::string::npos) << q.err;
+  }
+}
