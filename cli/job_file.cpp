@@ -967,6 +967,12 @@ void check_job(const Job& j) {
   if (j.pitch_mm && *j.pitch_mm < j.bore_mm)
     fail(j.where("channel.pitch"), mm(*j.pitch_mm) + " is less than the bore (" + mm(j.bore_mm) +
                                        "): neighbouring channels would overlap");
+  // Tubes a pitch apart need their OD and the gap between them.
+  if (j.pitch_mm && *j.pitch_mm < j.tube_od_mm + j.min_tube_gap_mm)
+    fail(j.where("channel.pitch"),
+         mm(*j.pitch_mm) + " is less than the tube's OD ([tube] od " + mm(j.tube_od_mm) +
+             ") and the gap between tubes ([mold] min_tube_gap " + mm(j.min_tube_gap_mm) +
+             "): neighbouring turns' tubes would touch");
 }
 
 void echo_job(Job& j) {

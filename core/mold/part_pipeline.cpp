@@ -28,6 +28,14 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   StageTimer timer(d.timing_ms);
   d.rules = design_rules(o.rules);
   const double W = d.rules.pitch_mm, lm = d.rules.depth_mm;
+  // Turns a pitch apart must hold their tubes and the steel between them.
+  if (o.surface.min_turn_gap_mm > 0 && W < o.surface.min_turn_gap_mm)
+    throw InputError("the pitch W = " + short_number(W) +
+                     " mm is less than the tube's OD and the "
+                     "gap between tubes (" +
+                     short_number(o.surface.min_turn_gap_mm) +
+                     " mm): neighbouring turns' tubes would touch; a smaller tube or a larger "
+                     "pitch");
   const double size = bounding_box_diagonal(part);
   if (!(size > W))
     throw InputError("the part (bounding-box diagonal " + short_number(size) +

@@ -1087,6 +1087,9 @@ TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
       {"depth_4", "[channel]\ndepth = 4\n",
        "[channel] depth: 4 mm is not more than half the bore (5 mm)"},
       {"pitch_5", "[channel]\npitch = 5\n", "[channel] pitch: 5 mm is less than the bore (10 mm)"},
+      {"tube_wider_than_pitch", "[tube]\nod = 16\n[channel]\npitch = 14\n",
+       "[channel] pitch: 14 mm is less than the tube's OD ([tube] od 16 mm) and the gap between "
+       "tubes ([mold] min_tube_gap 3 mm)"},
       // Derived by the rules: 0.1 of the diffusion depth, below half the bore.
       {"depth_derived", "[channel]\ndepth = \"auto\"\ndepth_reduction = 0.9\n",
        "helmet: channel depth"},
