@@ -43,8 +43,10 @@ const Range kAny{};
 const Range kPositive{0, HUGE_VAL, true, false};
 const Range kNonNegative{0, HUGE_VAL, false, false};
 const Range kFraction{0, 1, false, true};
-const Range kBendAngle{0, 180, true, false};   // the contract's a ∈ (0, 180]
-const Range kWaterTemp{10, 60, false, false};  // where bending/flow.h knows water's properties
+const Range kBendAngle{0, 180, true, false};  // the contract's a ∈ (0, 180]
+const Range kWaterTemp{10, 60, false, false};
+/// The finest [bender] tolerance accepted (docs/job-file.md).
+constexpr double kMinToleranceMm = 0.05;  // where bending/flow.h knows water's properties
 
 /// A key read by dedicated code (an inline table of its own).
 struct ByHand {};
@@ -967,6 +969,12 @@ void check_job(const Job& j) {
   if (j.pitch_mm && *j.pitch_mm < j.bore_mm)
     fail(j.where("channel.pitch"), mm(*j.pitch_mm) + " is less than the bore (" + mm(j.bore_mm) +
                                        "): neighbouring channels would overlap");
+  // A fit's cost grows without bound as its tolerance shrinks (0.02 mm: 47 s on the helmet, 1e-6:
+  // 24 GB): below what a bender holds, it is refused rather than left to run.
+  if (j.tolerance_mm < kMinToleranceMm)
+    fail(j.where("bender.tolerance"),
+         mm(j.tolerance_mm) + " is finer than " + mm(kMinToleranceMm) +
+             ", below what a tube bender holds; the fit would run without bound");
   // Tubes a pitch apart need their OD and the gap between them.
   if (j.pitch_mm && *j.pitch_mm < j.tube_od_mm + j.min_tube_gap_mm)
     fail(j.where("channel.pitch"),

@@ -1087,6 +1087,8 @@ TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
       {"depth_4", "[channel]\ndepth = 4\n",
        "[channel] depth: 4 mm is not more than half the bore (5 mm)"},
       {"pitch_5", "[channel]\npitch = 5\n", "[channel] pitch: 5 mm is less than the bore (10 mm)"},
+      {"tolerance_too_fine", "[bender]\ntolerance = 1e-6\n",
+       "[bender] tolerance: 1e-06 mm is finer than 0.05 mm"},
       {"tube_wider_than_pitch", "[tube]\nod = 16\n[channel]\npitch = 14\n",
        "[channel] pitch: 14 mm is less than the tube's OD ([tube] od 16 mm) and the gap between "
        "tubes ([mold] min_tube_gap 3 mm)"},
