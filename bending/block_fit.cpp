@@ -34,17 +34,6 @@ TubePath reversed(const TubePath& p) {
           std::vector<double>(p.clr.rbegin(), p.clr.rend())};
 }
 
-/// The block less the tube's radius on every side: where its centre line may go with its wall
-/// inside.
-std::array<double, 6> wall_box(const BlockFitOptions& o) {
-  std::array<double, 6> b = o.block;
-  for (int k = 0; k < 3; ++k) {
-    b[k] += 0.5 * o.od_mm;
-    b[k + 3] -= 0.5 * o.od_mm;
-  }
-  return b;
-}
-
 std::vector<double> lengths_along(const std::vector<Vec3>& s) {
   std::vector<double> u(s.size(), 0.0);
   for (size_t i = 1; i < s.size(); ++i) u[i] = u[i - 1] + (s[i] - s[i - 1]).norm();
@@ -52,6 +41,15 @@ std::vector<double> lengths_along(const std::vector<Vec3>& s) {
 }
 
 }  // namespace
+
+std::array<double, 6> wall_box(const std::array<double, 6>& block, double od_mm) {
+  std::array<double, 6> b = block;
+  for (int k = 0; k < 3; ++k) {
+    b[k] += 0.5 * od_mm;
+    b[k + 3] -= 0.5 * od_mm;
+  }
+  return b;
+}
 
 TubeEndFit tube_end_fit(const TubePath& path, bool outlet, const BlockFitOptions& o) {
   // The end to measure is the path's end.
@@ -95,7 +93,7 @@ TubeEndFit tube_end_fit(const TubePath& path, bool outlet, const BlockFitOptions
   size_t from = 0;
   for (size_t i = 0; i < s.size() && u[i] < straight_from; ++i)
     if (outside_by(s[i], o.block) <= 0) from = i;
-  const std::array<double, 6> wall = wall_box(o);
+  const std::array<double, 6> wall = wall_box(o.block, o.od_mm);
   for (size_t i = from + 1; i < s.size(); ++i)
     if (0.5 * (u[i - 1] + u[i]) < straight_from && outside_by(0.5 * (s[i - 1] + s[i]), wall) > 0)
       f.bent_outside_mm += u[i] - u[i - 1];
@@ -133,7 +131,7 @@ std::vector<Check> block_fit_checks(const std::string& channel, const TubePath& 
   while (last > first && outside_by(s[last - 1], o.block) > 0) --last;
   const double from = first < s.size() ? u[first] + 0.5 * o.od_mm : u.back();
   const double to = last > first ? u[last - 1] - 0.5 * o.od_mm : 0.0;
-  const std::array<double, 6> wall = wall_box(o);
+  const std::array<double, 6> wall = wall_box(o.block, o.od_mm);
   double worst = 0;
   Vec3 at = s.front();
   std::string face;

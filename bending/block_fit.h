@@ -35,6 +35,10 @@ struct TubeEndFit {
   bool ok = false;             ///< square, in the end straight, nothing bent outside, long enough
 };
 
+/// The block less `od_mm / 2` on every side: where a tube's centre line may run with its wall
+/// inside the block. The block fit and the legs' square test both hold the wall to it.
+std::array<double, 6> wall_box(const std::array<double, 6>& block, double od_mm);
+
 /// The tube's inlet (`outlet` false: the path's start) or outlet end against the block.
 TubeEndFit tube_end_fit(const TubePath& path, bool outlet, const BlockFitOptions& options);
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "bending/arc_fit.h"
+#include "bending/block_fit.h"
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/mesh/closest_point.h"
@@ -132,8 +133,7 @@ Leg leg_out(const Vec3& end, const Vec3& heading, const Vec3& direction, const L
   leg.length_mm += (leg.exit - prev).norm();
   // Square: along a face's normal, the last straight starting inside the block, and no sample of
   // the turns before it outside.
-  std::array<double, 6> wall = o.block;  // where the centre line keeps the wall inside
-  for (int k = 0; k < 3; ++k) wall[k] += 0.5 * o.od_mm, wall[k + 3] -= 0.5 * o.od_mm;
+  const std::array<double, 6> wall = wall_box(o.block, o.od_mm);
   leg.square = d.cwiseAbs().maxCoeff() > 1.0 - 1e-9 && inside(straight_from, o.block);
   for (const Vec3& q : leg.points) {
     const Vec3 off = q - straight_from;
