@@ -32,7 +32,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinPieceMm = 1e-3;
 /// The profile's seam is turned this far from the first straight's reference direction, so that
 /// it lies on no view plane of a drawing (occt-notes.md: a seam on a silhouette confuses the
-/// exact hidden-line removal).
+/// hidden-line removal).
 constexpr double kSeamTurnDeg = 37.0;
 /// A solid whose volume differs more than this from π(r_o² − r_i²)·L was swept wrong.
 constexpr double kVolumeTolerance = 0.005;
