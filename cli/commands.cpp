@@ -389,6 +389,7 @@ PartPipelineOptions part_options(const Job& job) {
   const double radius = bend_radius_mm(tube_options(job));
   o.back_room_mm = radius + job.tube_od_mm + job.max_standoff_mm.value_or(0.5 * radius);
   o.tube_radius_mm = 0.5 * job.tube_od_mm;
+  o.min_steel_mm = job.min_steel_mm;
   o.keep_outs = keep_outs(job);
   return o;
 }
@@ -1256,6 +1257,8 @@ Job bend_job(const BendFlags& f) {
   if (!f.process.empty()) flag("bender.process", "--process", job.bender_process, f.process);
   if (!f.dies.empty()) flag("bender.dies", "--die", job.dies_mm, f.dies);
   if (f.clamp_mm) flag("bender.clamp", "--clamp", job.clamp_mm, *f.clamp_mm);
+  // bend lays out nothing: the bore is the tube's, whatever flags changed it.
+  if (job.tube_od_mm > 2 * job.tube_wall_mm) job.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
   check_job(job);
   echo_job(job);
   return job;

@@ -46,7 +46,10 @@ const Range kFraction{0, 1, false, true};
 const Range kBendAngle{0, 180, true, false};  // the contract's a ∈ (0, 180]
 const Range kWaterTemp{10, 60, false, false};
 /// The finest [bender] tolerance accepted (docs/job-file.md).
-constexpr double kMinToleranceMm = 0.05;  // where bending/flow.h knows water's properties
+constexpr double kMinToleranceMm = 0.05;
+/// A bore and a tube's inner diameter further apart than this disagree (tube sizes are given to
+/// 0.01 mm).
+constexpr double kBoreMatchMm = 0.005;  // where bending/flow.h knows water's properties
 
 /// A key read by dedicated code (an inline table of its own).
 struct ByHand {};
@@ -228,7 +231,9 @@ const std::vector<Key<Job>>& job_keys() {
       flag<Job>("process", "latent_heat", &Job::latent_heat, false,
                 "add the plastic's heat of crystallisation to the heat per cycle"),
       // [channel]
-      number<Job>("channel", "bore", &Job::bore_mm, 10, kPositive, "the coolant bore D, mm"),
+      number<Job>("channel", "bore", &Job::bore_mm, 10, kPositive,
+                  "the coolant bore D, the tube's inner diameter, mm; given only [tube], its "
+                  "od - 2 x wall"),
       number<Job>("channel", "depth", &Job::depth_mm, "auto", kPositive,
                   "l_m, the axis' depth below the part, mm; auto: the rules"),
       number<Job>("channel", "pitch", &Job::pitch_mm, "auto", kPositive,
@@ -252,7 +257,8 @@ const std::vector<Key<Job>>& job_keys() {
       word<Job>("channel", "linking", &Job::linking, "best", {"best", "drag", "winding", "rings"},
                 "how turns are laid between contours (docs/cli.md)"),
       // [tube]
-      number<Job>("tube", "od", &Job::tube_od_mm, 12, kPositive, "outer diameter, mm"),
+      number<Job>("tube", "od", &Job::tube_od_mm, 12, kPositive,
+                  "outer diameter, mm; not given, the bore + 2 x wall"),
       number<Job>("tube", "wall", &Job::tube_wall_mm, 1, kPositive,
                   "wall, mm; less than half the od"),
       // The copper tube tempers of EN 12735-1 / EN 1057 (Cu-DHP, CW024A). Only the report uses the
@@ -892,8 +898,10 @@ Job embedded_job(const std::string& part) {
 Job part_job(const std::string& part) {
   std::error_code ec;
   // A file of that name in the working directory wins over the embedded part.
-  if (is_embedded_part(part) && !std::filesystem::exists(part, ec)) return embedded_job(part);
-  return file_job(part);
+  Job j = is_embedded_part(part) && !std::filesystem::exists(part, ec) ? embedded_job(part)
+                                                                       : file_job(part);
+  match_bore_and_tube(j);
+  return j;
 }
 
 Job read_job(const std::string& path, const std::string& part) {
@@ -926,9 +934,29 @@ Job read_job(const std::string& path, const std::string& part) {
   in.each_table(root, "keep_out", [&](const toml::table& t, const std::string& where) {
     j.keep_outs.push_back(read_keep_out(in, t, where));
   });
+  match_bore_and_tube(j);
   check_job(j);
   echo_job(j);
   return j;
+}
+
+void match_bore_and_tube(Job& j) {
+  const bool bore = j.given.count("channel.bore"), od = j.given.count("tube.od");
+  const double id = j.tube_od_mm - 2 * j.tube_wall_mm;
+  auto mm = [](double v) { return format_number(v) + " mm"; };
+  if (bore && od) {
+    if (std::abs(id - j.bore_mm) > kBoreMatchMm)
+      throw InputError(j.where("channel.bore") + ": " + mm(j.bore_mm) +
+                       " is not the tube's inner diameter (" + j.where("tube.od") + ": od " +
+                       mm(j.tube_od_mm) + " - 2 x wall " + mm(j.tube_wall_mm) + " = " + mm(id) +
+                       "): the coolant runs in the tube; give the bore or the tube's od, or make "
+                       "them agree");
+  } else if (od) {
+    // check_job refuses a wall of half the od or more, naming it.
+    if (id > 0) j.bore_mm = id;
+  } else {
+    j.tube_od_mm = j.bore_mm + 2 * j.tube_wall_mm;
+  }
 }
 
 void check_job(const Job& j) {
@@ -966,6 +994,12 @@ void check_job(const Job& j) {
     fail(j.where("channel.depth"), mm(*j.depth_mm) + " is not more than half the bore (" +
                                        mm(0.5 * j.bore_mm) +
                                        "): the channel would break through the mold surface");
+  if (j.depth_mm && *j.depth_mm < 0.5 * j.tube_od_mm + j.min_steel_mm)
+    fail(j.where("channel.depth"),
+         mm(*j.depth_mm) + " leaves less than [mold] min_steel (" + mm(j.min_steel_mm) +
+             ") between the tube's wall ([tube] od " + mm(j.tube_od_mm) + ": " +
+             mm(0.5 * j.tube_od_mm) + " off the axis) and the part; at least " +
+             mm(0.5 * j.tube_od_mm + j.min_steel_mm));
   if (j.pitch_mm && *j.pitch_mm < j.bore_mm)
     fail(j.where("channel.pitch"), mm(*j.pitch_mm) + " is less than the bore (" + mm(j.bore_mm) +
                                        "): neighbouring channels would overlap");

@@ -127,6 +127,13 @@ Job read_job(const std::string& path, const std::string& part = "");
 /// \throw InputError for a contradiction.
 void check_job(const Job& job);
 
+/// The coolant runs in the tube, so the bore D of the design rules and of the flow is the tube's
+/// inner diameter. Given both [channel] bore and [tube] od, they must agree within 0.005 mm, else
+/// InputError naming both; given the od only, the bore follows it; otherwise the od follows the
+/// bore (the part's or the given one) at the job's wall: the helmet's 10 mm bore gives a 12 × 1
+/// tube, the phone cover's 8 mm a 10 × 1, a bore of 8 with a wall of 1.5 an 11 × 1.5.
+void match_bore_and_tube(Job& job);
+
 /// Every key of the job file as a Markdown table — key, default, what it accepts, meaning — from
 /// the key table (`spiralcool run --list-keys`).
 std::string job_keys_table();

@@ -15,14 +15,90 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "core/errors.h"
 #include "step/muted_messenger.h"
 
 namespace spiralcool {
 
-namespace {}  // namespace
+namespace {
+
+/// OpenCASCADE's STEP parser takes a NaN or an infinity where a real belongs, and its transfer
+/// then hangs or crashes (design/bad-input.md): the file's numbers are checked first, as text.
+/// Each bare word or number outside strings and comments in the DATA section is looked at; a
+/// number that is not finite or beyond 1e12 mm, or a word NAN or INF, is refused with its line.
+void check_step_numbers(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be opened");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t i = text.find("DATA;");
+  if (i == std::string::npos) return;  // the reader says what is wrong with it
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + i, '\n'));
+  auto word_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' ||
+           c == '-';
+  };
+  const size_t n = text.size();
+  while (i < n) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line, ++i;
+    } else if (c == '\'') {  // a string; '' inside it is a quote
+      for (++i; i < n; ++i) {
+        if (text[i] == '\n') ++line;
+        if (text[i] == '\'') {
+          if (i + 1 < n && text[i + 1] == '\'') {
+            ++i;
+            continue;
+          }
+          break;
+        }
+      }
+      ++i;
+    } else if (c == '/' && i + 1 < n && text[i + 1] == '*') {
+      const size_t end = text.find("*/", i + 2);
+      const size_t stop = end == std::string::npos ? n : end + 2;
+      line += static_cast<int>(std::count(text.begin() + i, text.begin() + stop, '\n'));
+      i = stop;
+    } else if (c == '#') {  // an entity name or reference
+      for (++i; i < n && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
+      }
+    } else if (word_char(c)) {
+      size_t j = i;
+      while (j < n && word_char(text[j])) ++j;
+      const std::string token = text.substr(i, j - i);
+      std::string upper = token;
+      for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      const bool enum_word = token.size() >= 2 && token.front() == '.' && token.back() == '.';
+      const bool entity = j < n && text[j] == '(';
+      auto refuse = [&](const std::string& what) {
+        throw InputError(path + ": line " + std::to_string(line) + ": " + what +
+                         " (allowed: finite numbers with |x| <= 1e12)");
+      };
+      if (!enum_word && !entity) {
+        std::string bare = upper;
+        if (!bare.empty() && (bare[0] == '+' || bare[0] == '-')) bare.erase(0, 1);
+        if (bare == "NAN" || bare == "INF" || bare == "INFINITY")
+          refuse("a non-finite number '" + token + "'");
+        if (std::isdigit(static_cast<unsigned char>(bare.empty() ? 'x' : bare[0])) ||
+            (bare.size() > 1 && bare[0] == '.' &&
+             std::isdigit(static_cast<unsigned char>(bare[1])))) {
+          const double v = std::strtod(token.c_str(), nullptr);
+          if (!std::isfinite(v) || std::abs(v) > 1e12) refuse("the number " + token);
+        }
+      }
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+}
+
+}  // namespace
 
 std::string step_library_version() {
   return "OpenCASCADE " OCC_VERSION_COMPLETE;
@@ -39,6 +115,7 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
     throw InputError(path + ": deflection " + std::to_string(o.deflection_mm) + " mm; must be > 0");
   std::vector<Vec3> points;
   std::vector<std::vector<int>> faces;
+  check_step_numbers(path);
   const MutedMessenger muted;
   try {
     STEPControl_Reader reader;

@@ -79,12 +79,14 @@ target_include_directories(step_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(step_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 gtest_discover_tests(step_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE spiralcool_step spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
+add_executable(cli_tests cli/cli_test.cpp cli/job_file_test.cpp cli/corpus_test.cpp)
+target_link_libraries(cli_tests PRIVATE spiralcool_cli spiralcool_step spiralcool_bending spiralcool_core nlohmann_json::nlohmann_json
   GTest::gtest_main ${SPIRALCOOL_TEST_OCCT})
 target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(cli_tests PRIVATE SPIRALCOOL_EXE="$<TARGET_FILE:spiralcool>"
-  SPIRALCOOL_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+  SPIRALCOOL_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  SPIRALCOOL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus"
+  $<$<BOOL:${SPIRALCOOL_SANITIZE}>:SPIRALCOOL_SANITIZED>)
 target_compile_options(cli_tests PRIVATE ${SPIRALCOOL_WARNINGS})
 add_dependencies(cli_tests spiralcool)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -453,7 +453,18 @@ void scan_stl_ascii(const std::string& what, const std::string& text, ScanInfo& 
       for (int k = 0; k < 3; ++k) parse_coordinate(what, where, t[k + 1]);
     }
     li += 3;
+    // A file cut short mid-facet would otherwise give its last corners as a whole facet.
+    const size_t end = li + 1;
+    if (end >= lines.size() || lower(lines[end]).find("endloop") == std::string::npos)
+      fail(what, "line " + std::to_string(end + 1) + ": facet " + std::to_string(facets - 1) +
+                     " has no 'endloop' after its three corners (a truncated ASCII STL?)");
   }
+  // A file cut short between facets: the end of the solid is missing.
+  size_t last = lines.size();
+  while (last > 0 && lines[last - 1].find_first_not_of(" \t\r") == std::string::npos) --last;
+  if (last == 0 || lower(lines[last - 1]).find("endsolid") == std::string::npos)
+    fail(what, "the ASCII STL ends without 'endsolid', after " + plural(facets, "facet") +
+                   " (a truncated file?)");
   info.faces_in_file = facets;
   info.stl_vertex_records = 3 * facets;
 }

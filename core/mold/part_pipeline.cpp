@@ -36,6 +36,12 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
                      short_number(o.surface.min_turn_gap_mm) +
                      " mm): neighbouring turns' tubes would touch; a smaller tube or a larger "
                      "pitch");
+  // The tube's wall must keep its steel to the part even where the channel runs at its depth.
+  if (o.min_steel_mm > 0 && lm < o.tube_radius_mm + o.min_steel_mm)
+    throw InputError("the channel depth l_m = " + short_number(lm) +
+                     " mm leaves less than the least steel (" + short_number(o.min_steel_mm) +
+                     " mm) between the tube's wall (" + short_number(o.tube_radius_mm) +
+                     " mm off its axis) and the part: a smaller tube or a deeper channel");
   const double size = bounding_box_diagonal(part);
   if (!(size > W))
     throw InputError("the part (bounding-box diagonal " + short_number(size) +

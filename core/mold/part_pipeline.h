@@ -37,6 +37,9 @@ struct PartPipelineOptions {
   double back_room_mm = 0.0;
   std::vector<KeepOut> keep_outs;  ///< ejector pins and other zones (keep_out_in_half: which half)
   double tube_radius_mm = 6.0;     ///< outer radius of the tube (OD / 2)
+  /// The least steel between the tube's wall and the part (mm): a depth below tube_radius_mm +
+  /// this is refused.
+  double min_steel_mm = 0.0;
   /// How far a channel may leave its working surface outward, away from the part, where the
   /// surface is tighter than the bender (mm); none: half the bend radius (see docs/standoff.md).
   std::optional<double> max_standoff_mm;

@@ -222,10 +222,18 @@ class RegionCandidates {
       // Even climb and lane change share their matrix: one factorisation for both.
       WindingFieldOptions wo;
       wo.plateau_mm = kWindingPlateauPitches * W_;
-      std::vector<WindingField> fields =
-          winding_fields(mesh, region_.bdm, wo, {0.0, kLaneChangePitches * W_});
-      wo.fix_boundary = false;
-      fields.push_back(winding_field(mesh, region_.bdm, wo));
+      std::vector<WindingField> fields;
+      try {
+        fields = winding_fields(mesh, region_.bdm, wo, {0.0, kLaneChangePitches * W_});
+        wo.fix_boundary = false;
+        fields.push_back(winding_field(mesh, region_.bdm, wo));
+      } catch (const DesignError&) {
+        // A surface folded onto itself (a face lying back over its neighbours) makes the field's
+        // Laplacian indefinite. Asked for by name, that is the answer; among the candidates it
+        // is one fewer.
+        if (o_.linking == Linking::kWinding) throw;
+        fields.clear();
+      }
       const char* names[] = {"winding, even climb", "winding, lane change",
                              "winding, free boundary"};
       for (size_t k = 0; k < fields.size(); ++k) {

@@ -1086,6 +1086,9 @@ TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
   const Case cases[] = {
       {"depth_4", "[channel]\ndepth = 4\n",
        "[channel] depth: 4 mm is not more than half the bore (5 mm)"},
+      {"depth_8", "[channel]\ndepth = 8\n",
+       "[channel] depth: 8 mm leaves less than [mold] min_steel (3 mm) between the tube's wall "
+       "([tube] od 12 mm: 6 mm off the axis) and the part; at least 9 mm"},
       {"pitch_5", "[channel]\npitch = 5\n", "[channel] pitch: 5 mm is less than the bore (10 mm)"},
       {"tolerance_too_fine", "[bender]\ntolerance = 1e-6\n",
        "[bender] tolerance: 1e-06 mm is finer than 0.05 mm"},
@@ -1096,6 +1099,11 @@ TEST(Cli, ADesignThatCannotBeMadeIsExit2) {
       {"depth_derived", "[channel]\ndepth = \"auto\"\ndepth_reduction = 0.9\n",
        "helmet: channel depth"},
       {"short_numbers", "[channel]\nbore = -8\n", "[channel] bore: -8; must be a positive number"},
+      // The coolant runs in the tube: a bore that is not the tube's inside names both.
+      {"bore_not_the_tube", "[channel]\nbore = 10\n[tube]\nod = 0.5\nwall = 0.1\n",
+       "[channel] bore: 10 mm is not the tube's inner diameter ("},
+      {"bore_not_the_tube_wall", "[channel]\nbore = 8\n[tube]\nod = 12\nwall = 1.5\n",
+       "[tube] od: od 12 mm - 2 x wall 1.5 mm = 9 mm"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -1550,20 +1558,21 @@ TEST(Cli, TwoChannelsTooCloseAreFoundWithEachOtherAndPassOnceApart) {
 }
 
 TEST(Cli, ATubeThroughThePartAndABlockTooSmallForTheLegsAreFoundWhere) {
-  // On the helmet: a depth of 8 mm leaves less than OD/2 + min_steel = 9 mm between the tubes'
-  // axes and the part; a block 10 mm round the part leaves no room for the legs to turn out
-  // square. Each is found on its channels with the place, and passes at the paper's depth with
-  // the auto block.
+  // The phone cover's core channel lies in the cover's undercut, and every way out of it crosses
+  // the part: its legs come within min_steel of the part. On the helmet a block 10 mm round the
+  // part leaves no room for the legs to turn out square. Each is found on its channels with the
+  // place; the helmet as designed (the paper's depth, the auto block) passes them. (A depth below
+  // OD/2 + min_steel is refused before anything runs: Cli.ADesignThatCannotBeMadeIsExit2.)
   struct Case {
-    std::string name, keys, check;
+    std::string name, part, keys, check;
   };
   for (const Case& k :
-       {Case{"shallow", "[channel]\ndepth = 8\n", "tube_part_steel"},
-        Case{"small_block", "[mold]\nmargin = 10\nblock = [-125, -169, -10, 125, 169, 167]\n",
-             "inlet_fitting"},
-        Case{"as_designed", "", ""}}) {
+       {Case{"undercut", "phone-cover", "", "tube_part_steel"},
+        Case{"small_block", "helmet",
+             "[mold]\nmargin = 10\nblock = [-125, -169, -10, 125, 169, 167]\n", "inlet_fitting"},
+        Case{"as_designed", "helmet", "", ""}}) {
     const fs::path job = scratch() / (k.name + ".toml");
-    write_text(job, "[part]\nbuiltin = \"helmet\"\n" + k.keys +
+    write_text(job, "[part]\nbuiltin = \"" + k.part + "\"\n" + k.keys +
                         "[output]\nstep = false\ndrawings = false\nsuggest_tube = false\n");
     const fs::path out = scratch() / k.name;
     const Outcome r = run("run --job " + job.string() + " --out " + out.string());
