@@ -189,10 +189,13 @@ std::string report_html(const json& r, const std::vector<PageFile>& files) {
   // Links to a channel's drawing and tables, those written only.
   auto links = [&](const std::string& id) {
     std::string out;
-    for (const auto& [name, label] :
+    for (const auto& link :
          {std::pair<std::string, const char*>{"drawings/" + id + ".svg", "drawing"},
           {"tube_" + id + "_lra.csv", "LRA"},
           {"tube_" + id + "_machine.csv", "machine"}}) {
+      // (A structured binding cannot be captured in C++17: clang refuses it.)
+      const std::string& name = link.first;
+      const char* label = link.second;
       const bool written = std::any_of(files.begin(), files.end(),
                                        [&](const PageFile& f) { return f.name == name; });
       if (!written) continue;

@@ -12,15 +12,26 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "step/muted_messenger.h"
 
 namespace spiralcool {
@@ -110,12 +121,18 @@ bool is_step_path(const std::string& path) {
   return ext == ".step" || ext == ".stp";
 }
 
-MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o) {
-  if (!(o.deflection_mm > 0) || !std::isfinite(o.deflection_mm))
-    throw InputError(path + ": deflection " + std::to_string(o.deflection_mm) + " mm; must be > 0");
+namespace {
+
+/// The soup of a STEP file's solids, tessellated: what the child process computes.
+struct StepSoup {
   std::vector<Vec3> points;
   std::vector<std::vector<int>> faces;
-  check_step_numbers(path);
+};
+
+StepSoup read_step_soup(const std::string& path, const StepReadOptions& o) {
+  StepSoup soup;
+  std::vector<Vec3>& points = soup.points;
+  std::vector<std::vector<int>>& faces = soup.faces;
   const MutedMessenger muted;
   try {
     STEPControl_Reader reader;
@@ -153,6 +170,125 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
   } catch (const Standard_Failure& e) {
     throw InputError(path + ": OpenCASCADE could not read it: " +
                      std::string(e.GetMessageString() ? e.GetMessageString() : "unknown failure"));
+  }
+  if (faces.empty()) throw InputError(path + ": the STEP solids tessellate to no triangle");
+  return soup;
+}
+
+/// Writes all of `n` bytes, or fails quietly (the parent then reads a short message).
+void write_all(int fd, const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return;
+    p += k;
+    n -= static_cast<size_t>(k);
+  }
+}
+
+/// The child's side: the soup, or the one-line refusal, down the pipe. Its first byte says which.
+void send_soup(int fd, const std::string& path, const StepReadOptions& o) {
+  try {
+    const StepSoup soup = read_step_soup(path, o);
+    const uint64_t np = soup.points.size(), nf = soup.faces.size();
+    write_all(fd, "S", 1);
+    write_all(fd, &np, sizeof np);
+    write_all(fd, &nf, sizeof nf);
+    for (const Vec3& q : soup.points) write_all(fd, q.data(), 3 * sizeof(double));
+    for (const auto& f : soup.faces) {
+      const int32_t t[3] = {f[0], f[1], f[2]};
+      write_all(fd, t, sizeof t);
+    }
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    write_all(fd, "E", 1);
+    write_all(fd, what.data(), what.size());
+  } catch (...) {
+    const std::string what = path + ": OpenCASCADE failed reading it";
+    write_all(fd, "E", 1);
+    write_all(fd, what.data(), what.size());
+  }
+}
+
+}  // namespace
+
+MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o) {
+  if (!(o.deflection_mm > 0) || !std::isfinite(o.deflection_mm))
+    throw InputError(path + ": deflection " + std::to_string(o.deflection_mm) + " mm; must be > 0");
+  check_step_numbers(path);
+  // OpenCASCADE's translator dereferences what a malformed file leaves null (a segmentation fault
+  // found by fuzz_step within 36 inputs) and can loop on others (design/bad-input.md). It reads in
+  // a child process, so that a crash or a hang there is one line here and the tool lives on.
+  int fds[2];
+  if (::pipe(fds) != 0) throw InputError(path + ": cannot start the STEP reader (pipe)");
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw InputError(path + ": cannot start the STEP reader (fork)");
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    send_soup(fds[1], path, o);
+    ::close(fds[1]);
+    ::_exit(0);  // no destructors or atexit handlers of the parent's state
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(o.time_limit_s);
+  bool timed_out = false;
+  char buf[1 << 16];
+  for (;;) {
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min(left, 1.0) * 1000) + 1);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t k = ::read(fds[0], buf, sizeof buf);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) break;
+    bytes.append(buf, static_cast<size_t>(k));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out)
+    throw InputError(path + ": OpenCASCADE did not finish reading it in " +
+                     short_number(o.time_limit_s) + " s (stopped)");
+  if (WIFSIGNALED(status))
+    throw InputError(path + ": OpenCASCADE crashed reading it (signal " +
+                     std::to_string(WTERMSIG(status)) + "): the file is malformed");
+  if (bytes.empty() || (bytes[0] != 'S' && bytes[0] != 'E'))
+    throw InputError(path + ": the STEP reader ended without an answer");
+  if (bytes[0] == 'E') throw InputError(bytes.substr(1));
+  size_t at = 1;
+  auto take = [&](void* out, size_t n) {
+    if (at + n > bytes.size()) throw InputError(path + ": the STEP reader's answer is short");
+    std::memcpy(out, bytes.data() + at, n);
+    at += n;
+  };
+  uint64_t np = 0, nf = 0;
+  take(&np, sizeof np);
+  take(&nf, sizeof nf);
+  if (np > bytes.size() || nf > bytes.size())
+    throw InputError(path + ": the STEP reader's answer is short");
+  std::vector<Vec3> points(np);
+  std::vector<std::vector<int>> faces(nf);
+  for (Vec3& q : points) take(q.data(), 3 * sizeof(double));
+  for (auto& f : faces) {
+    int32_t t[3];
+    take(t, sizeof t);
+    f = {t[0], t[1], t[2]};
   }
   if (faces.empty()) throw InputError(path + ": the STEP solids tessellate to no triangle");
   MeshReadResult r = mesh_from_soup(std::move(points), std::move(faces), path);

@@ -12,6 +12,8 @@ namespace spiralcool {
 struct StepReadOptions {
   double deflection_mm = 0.1;  ///< BRepMesh linear deflection (chord height), mm
   double angle_deg = 20.0;     ///< BRepMesh angular deflection
+  /// The child process that reads the file is stopped after this long (s).
+  double time_limit_s = 300.0;
 };
 
 /// "OpenCASCADE 7.6.3": the version the STEP reader was built with, for `spiralcool --version`
@@ -22,8 +24,11 @@ std::string step_library_version();
 bool is_step_path(const std::string& path);
 
 /// Reads the solids of a STEP file as one closed mesh (millimetres). The result's format is "step".
-/// \throw InputError when the file cannot be read as STEP, holds no solid, or tessellates to no
-/// triangle; the message names the file.
+/// OpenCASCADE reads and tessellates in a child process (fork): its crash, or its running past
+/// options.time_limit_s, is an InputError here like any other refusal. The numbers of the file's
+/// DATA section are checked first (a NaN or an infinity hangs OpenCASCADE's transfer).
+/// \throw InputError when the file cannot be read as STEP, holds no solid, tessellates to no
+/// triangle, crashes or outruns the reader; the message names the file.
 MeshReadResult read_step_part(const std::string& path, const StepReadOptions& options = {});
 
 }  // namespace spiralcool

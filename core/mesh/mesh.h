@@ -6,8 +6,11 @@
 
 // GCC 12 reports Eigen's move constructor as maybe-uninitialized where OpenMesh's property arrays
 // push_back a default vector: a false positive inside the libraries' headers, silenced there only.
+// (clang, in the fuzz build, has no such warning.)
 #pragma GCC diagnostic push
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // OpenMesh's vector_traits must be declared before its Eigen adapter specialises them.
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 // clang-format off

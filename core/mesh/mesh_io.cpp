@@ -4,6 +4,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -155,8 +157,31 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
 
 /// Runs OpenMesh's reader for `ext` on an in-memory copy of the file. The stream overload lets us
 /// hand over a format we decided ourselves (binary vs ASCII STL) and a pre-sanitised text (OFF).
+/// OpenMesh's readers tell their complaints to its own streams (stderr), several lines each; the
+/// file's problem is told in SpiralCool's one line, so they are silenced while it reads.
+class MutedOpenMesh {
+ public:
+  MutedOpenMesh() {
+    for (int i = 0; i < 3; ++i) {
+      was_[i] = stream(i).is_enabled();
+      stream(i).disable();
+    }
+  }
+  ~MutedOpenMesh() {
+    for (int i = 0; i < 3; ++i)
+      if (was_[i]) stream(i).enable();
+  }
+  MutedOpenMesh(const MutedOpenMesh&) = delete;
+  MutedOpenMesh& operator=(const MutedOpenMesh&) = delete;
+
+ private:
+  static OpenMesh::mostream& stream(int i) { return i == 0 ? omerr() : i == 1 ? omlog() : omout(); }
+  bool was_[3] = {};
+};
+
 Soup openmesh_read(const std::string& what, const std::string& bytes, const std::string& ext,
                    bool binary) {
+  const MutedOpenMesh muted;
   SoupImporter importer;
   OpenMesh::IO::Options opt;
   if (binary) opt += OpenMesh::IO::Options::Binary;
@@ -585,6 +610,11 @@ PlyProperty ply_property(const std::string& what, const std::string& where,
     p.name = t[4];
     if (p.count_size == 0 || p.size == 0)
       fail(what, where + ": unknown list types '" + t[2] + " " + t[3] + "'");
+    // OpenMesh 9's PLY reader takes only these list counts (measured: char, short, ushort, uint,
+    // int8, int16, uint32, int32 are "unsupported"); say so rather than "malformed".
+    if (t[2] != "uchar" && t[2] != "uint8" && t[2] != "uint16" && t[2] != "int")
+      fail(what, where + ": a list count of type '" + t[2] +
+                     "' cannot be read (allowed: uchar, uint8, uint16, int)");
   } else {
     p.size = ply_type_size(t[1]);
     p.name = t[2];
@@ -698,6 +728,40 @@ std::array<int, 3> ply_xyz_columns(const PlyElement& e) {
 }
 
 /// The exact vertex coordinates of an ASCII body (one record per line), into info.exact_points.
+/// One record of an ASCII body, on its own line as every writer puts it, against its element's
+/// properties: a number per scalar, and per list a count (a whole number no larger than the line
+/// holds) and that many numbers; nothing left over. OpenMesh reads the body token by token, so a
+/// line with one value too many or too few shifts every later record, and a coordinate read as a
+/// list count once grew to 9 GB (found by fuzz_ply).
+void check_ply_ascii_record(const std::string& what, size_t line_number, const PlyElement& e,
+                            long long r, const std::string& line) {
+  const auto t = tokens(line);
+  const std::string where =
+      "line " + std::to_string(line_number) + ": " + e.name + " " + std::to_string(r);
+  size_t k = 0;
+  auto take = [&](const std::string& property) -> const std::string& {
+    if (k >= t.size())
+      fail(what, where + " has " + plural(static_cast<long long>(t.size()), "value") +
+                     ", too few for its '" + property + "'");
+    return t[k++];
+  };
+  for (const PlyProperty& p : e.props) {
+    const std::string& first = take(p.name);
+    if (!p.is_list) continue;
+    char* end = nullptr;
+    const long long n = std::strtoll(first.c_str(), &end, 10);
+    if (end == first.c_str() || *end != '\0' || n < 0)
+      fail(what, where + ": list '" + p.name + "' count '" + first + "' is not a whole number");
+    if (n > static_cast<long long>(t.size() - k))
+      fail(what, where + ": list '" + p.name + "' says " + plural(n, "item") + ", but its line " +
+                     "holds " + std::to_string(t.size() - k));
+    k += static_cast<size_t>(n);
+  }
+  if (k != t.size())
+    fail(what, where + " has " + plural(static_cast<long long>(t.size()), "value") +
+                   ", more than its header declares (" + std::to_string(k) + ")");
+}
+
 void scan_ply_ascii_vertices(const std::string& what, const std::string& bytes, const PlyHeader& h,
                              ScanInfo& info) {
   // Check the vertex coordinates ourselves, since istream turns "nan" into a silent failure that
@@ -706,11 +770,13 @@ void scan_ply_ascii_vertices(const std::string& what, const std::string& bytes, 
   size_t li = 0;
   for (const auto& e : h.elements) {
     if (e.name != "vertex") {
-      li += e.count;
+      for (long long r = 0; r < e.count && li < lines.size(); ++r, ++li)
+        check_ply_ascii_record(what, h.lines.size() + li + 1, e, r, lines[li]);
       continue;
     }
     const std::array<int, 3> ix = ply_xyz_columns(e);
     for (long long v = 0; v < e.count; ++v, ++li) {
+      if (li < lines.size()) check_ply_ascii_record(what, h.lines.size() + li + 1, e, v, lines[li]);
       const std::string where =
           "line " + std::to_string(h.lines.size() + li + 1) + ": vertex " + std::to_string(v);
       if (li >= lines.size())

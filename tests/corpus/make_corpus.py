@@ -22,6 +22,19 @@ BAD = os.path.join(HERE, "bad")
 
 rows = []
 
+# Inputs the fuzzers found (tests/fuzz), kept byte for byte as bad/fuzz_*: file, command, status,
+# a piece of the line.
+FOUND = [
+    # An ASCII PLY whose vertex line has a fourth value: OpenMesh reads the body token by token, so
+    # every later record shifts, a coordinate becomes a face's list count, and the read grew to
+    # 9 GB (fuzz_ply, seed 1, in its first 30 s).
+    ("fuzz_ply_shifted_record.ply", "spiral", 2, "more than its header declares"),
+    # The box of step_box() with one entity reference mutated: OpenCASCADE's face translator
+    # dereferences a null handle (SIGSEGV in StepToTopoDS_TranslateFace::Init; fuzz_step, seed 1,
+    # its 36th input). Read in a child process, it is one line.
+    ("fuzz_step_translator_crash.step", "run", 2, "OpenCASCADE crashed reading it"),
+]
+
 
 def put(name, data, command, status, expect):
     if isinstance(data, str):
@@ -205,7 +218,10 @@ def step_box(x=60.0, y=40.0, z=20.0, nan_at=None):
 def main():
     os.makedirs(BAD, exist_ok=True)
     for f in os.listdir(BAD):
-        os.remove(os.path.join(BAD, f))
+        if not f.startswith("fuzz_"):  # the fuzzers' findings are kept as they were found
+            os.remove(os.path.join(BAD, f))
+    for name, command, status, expect in FOUND:
+        rows.append((name, command, str(status), expect))
     pts, tris = plate()
     soup = [[pts[i] for i in t] for t in tris]
 
@@ -280,10 +296,13 @@ def main():
         "ply_vertex_count_huge.ply: ")
     hdr = ("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
            "property float y\nproperty float z\nelement face 1\n"
-           "property list uint int vertex_indices\nend_header\n").encode()
+           "property list uint16 int vertex_indices\nend_header\n").encode()
     put("ply_list_length_huge.ply",
-        hdr + b"".join(struct.pack("<3f", *p) for p in TRI) + struct.pack("<I", 0xFFFFFFFF) +
-        struct.pack("<3i", 0, 1, 2), "spiral", 2, "ply_list_length_huge.ply: ")
+        hdr + b"".join(struct.pack("<3f", *p) for p in TRI) + struct.pack("<H", 0xFFFF) +
+        struct.pack("<3i", 0, 1, 2), "spiral", 2, "says 65535 items")
+    put("ply_list_count_uint.ply", hdr.replace(b"list uint16 int", b"list uint int") +
+        b"".join(struct.pack("<3f", *p) for p in TRI) + struct.pack("<I", 3) +
+        struct.pack("<3i", 0, 1, 2), "spiral", 2, "a list count of type 'uint' cannot be read")
     put("ply_counts_beyond_file.ply", ply_ascii(pts[:10], [], vertex_count=100, face_count=50),
         "spiral", 2, "ply_counts_beyond_file.ply: ")
     put("ply_bad_index.ply", ply_ascii(pts, tris + [(0, 1, 5000)]), "spiral", 2, "index")
@@ -338,6 +357,33 @@ def main():
     for name, text, expect in jobs:
         put(name, text, "job", 2, expect)
     put("job_binary_garbage.toml", garbage(700, 6), "job", 2, "job_binary_garbage.toml: ")
+
+    # --- good seeds for the fuzzers (tests/fuzz): well-formed files of each format ----------------
+    seeds = os.path.join(HERE, "seeds")
+    os.makedirs(seeds, exist_ok=True)
+    for f in os.listdir(seeds):
+        os.remove(os.path.join(seeds, f))
+
+    def seed(name, data):
+        with open(os.path.join(seeds, name), "wb") as f:
+            f.write(data.encode() if isinstance(data, str) else data)
+
+    seed("disk.obj", obj(dp, dt))
+    seed("plate_quads.obj", "v 0 0 0\nv 50 0 0\nv 0 50 0\nv 50 50 0\nv 100 0 0\nv 100 50 0\n"
+         "f 1 2 4 3\nf 2 5 6 4\n")
+    seed("disk_ascii.stl", stl_ascii(dsoup[:40]))
+    seed("disk_binary.stl", stl_binary(dsoup))
+    seed("disk.ply", ply_ascii(dp, dt))
+    seed("disk_binary.ply", hdr.replace(b"list uint16 int", b"list uchar int") +
+         b"".join(struct.pack("<3f", *p) for p in TRI) + struct.pack("<B", 3) +
+         struct.pack("<3i", 0, 1, 2))
+    seed("disk.off", off(dp, dt))
+    seed("box.step", step_box())
+    seed("job_full.toml", "[part]\nbuiltin = \"phone-cover\"\nthickness = 2\n[material]\n"
+         "plastic = \"PP\"\n[process]\ncycle_time = 15\n[channel]\nbore = 8\ndepth = 11\n"
+         "[tube]\nod = 10\nwall = 1\n[bender]\nprocess = \"rotary-draw\"\ndies = [30, 45]\n"
+         "[[ejector_pin]]\nat = [0, 0, 0]\ndiameter = 6\n[[keep_out]]\nbox = [0, 0, 0, 1, 1, 1]\n"
+         "[output]\nstep = false\n")
 
     with open(os.path.join(HERE, "bad-inputs.tsv"), "w") as f:
         f.write("file\tcommand\tstatus\texpect\n")
