@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -154,8 +155,13 @@ std::vector<ChannelTube> design_channel_tubes(const std::vector<ChannelTubeInput
   // each into its own slot.
   std::vector<ChannelTube> out(channels.size());
   std::vector<std::array<bool, 2>> alone(channels.size());
-  tbb::parallel_for(size_t(0), channels.size(),
-                    [&](size_t i) { out[i] = design_one(i, ob, alone[i]); });
+  std::atomic<size_t> done{0};
+  tbb::parallel_for(size_t(0), channels.size(), [&](size_t i) {
+    out[i] = design_one(i, ob, alone[i]);
+    if (o.progress)
+      o.progress("tube " + channels[i].id + " bent (" + std::to_string(++done) + " of " +
+                 std::to_string(channels.size()) + ")");
+  });
   auto final_routes = [&] {
     std::vector<ChannelRoute> routes;
     for (size_t i = 0; i < out.size(); ++i) {

@@ -6,6 +6,7 @@
 /// a winding spiral's lane change leaves its own next turn close to its inlet — the axis is
 /// shortened at that end, a tube spacing at a time, and fitted again.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct ChannelTubesOptions {
   std::vector<KeepOut> zones;
   LegClearanceOptions clearance;
   int max_trims = 3;  ///< shortenings tried per end, each OD + min_tube_gap
+  /// Told as each channel's tube is done, for a person watching; called from several threads.
+  std::function<void(const std::string&)> progress;
 };
 
 struct ChannelTube {

@@ -8,7 +8,7 @@ add_library(spiralcool_cli STATIC
   version.cpp
 )
 target_include_directories(spiralcool_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spiralcool_cli PUBLIC spiralcool_export spiralcool_step CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_link_libraries(spiralcool_cli PUBLIC spiralcool_export spiralcool_step_loader CLI11::CLI11 tomlplusplus::tomlplusplus)
 target_compile_definitions(spiralcool_cli PRIVATE SPIRALCOOL_VERSION="${PROJECT_VERSION}")
 target_compile_options(spiralcool_cli PRIVATE ${SPIRALCOOL_WARNINGS})
 # --version reads OpenVDB's and TBB's version headers (headers only: nothing of theirs is linked

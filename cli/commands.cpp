@@ -41,9 +41,7 @@
 #include "export/surface_map.h"
 #include "export/tables.h"
 #include "export/tube_drawing.h"
-#include "step/step_part.h"
-#include "step/tube_step.h"
-#include "step/tube_views.h"
+#include "step/step_api.h"
 
 namespace fs = std::filesystem;
 
@@ -289,7 +287,7 @@ LoadedPart load_part(const Job& job, const RunFlags& f, const Console& console) 
   so.deflection_mm = job.deflection_mm;
   MeshReadResult r;
   try {
-    r = is_step_path(p.source) ? read_step_part(p.source, so) : read_mesh(p.source);
+    r = is_step_path(p.source) ? step_api().read_step_part(p.source, so) : read_mesh(p.source);
   } catch (const InputError& e) {
     throw InputError(key + e.what());
   }
@@ -525,7 +523,9 @@ std::optional<TubeSuggestion> tube_suggestion(const Job& job, const LoadedPart& 
   so.min_tube_gap_mm = job.min_tube_gap_mm;
   so.min_radius_mm = job.min_radius_mm;
   so.asked_coverage = coverage;
-  const TubeSuggestion s = suggest_tube(part.mesh, o, so);
+  PartPipelineOptions quiet_layout = o;  // one progress line for all the trial layouts
+  quiet_layout.progress = nullptr;
+  const TubeSuggestion s = suggest_tube(part.mesh, quiet_layout, so);
   auto size = [](const StandardTube& t) {
     return short_number(t.od_mm) + " × " + short_number(t.wall_mm) + " mm";
   };
@@ -584,7 +584,7 @@ StepExportResult write_step_outputs(const StagedDirectory& out, const Job& job,
                         out.file("axes.igs")};
   StepExportResult r;
   try {
-    r = write_step_files(in, files, so);
+    r = step_api().write_step_files(in, files, so);
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
@@ -613,7 +613,7 @@ void write_drawings(const StagedDirectory& out, const Job& job, const std::strin
   for (const DrawingAxes& a : axes) view_axes.push_back({a.toward_viewer, a.right});
   std::vector<ViewedTube> tubes;
   for (size_t i = 0; i < n; ++i) tubes.push_back({channel(i).tube.fit.path, to.od_mm, to.wall_mm});
-  std::vector<TubeViews> views = tube_views(tubes, view_axes);
+  std::vector<TubeViews> views = step_api().tube_views(tubes, view_axes, HiddenLineOptions{});
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
     if (!views[i].problem.empty()) {
@@ -1137,19 +1137,25 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   const LoadedPart part = load_part(job, f, console);
   clock.lap("read_part");
 
-  const PartPipelineOptions options = part_options(job);
-  console.progress("design rules, offset, mold halves, spirals");
+  PartPipelineOptions options = part_options(job);
+  options.progress = [&console](const std::string& what) { console.progress(what); };
+  console.progress("design rules (Eq. 1-2)");
   PartDesign design = part_design(part, options, console);
   clock.skip();  // the part pipeline times its own stages
 
   console.progress("legs, tubes and bending tables");
-  Tubes tubes = channel_tubes(design, channel_tubes_options(job, design, options, part.mesh), job,
-                              part, options);
+  ChannelTubesOptions tube_options_with_progress =
+      channel_tubes_options(job, design, options, part.mesh);
+  tube_options_with_progress.progress = [&console](const std::string& what) {
+    console.progress(what);
+  };
+  Tubes tubes = channel_tubes(design, tube_options_with_progress, job, part, options);
   clock.lap("tubes");
   // Each channel as the checks and the CAD exports take it.
   const auto channel = [&](size_t i) {
     return CadChannel{design.channels[i].id, tubes.designs[i], design.channels[i].points};
   };
+  console.progress("coverage, clearances, block and fittings, bend sequence, flow and heat");
   measure_built_coverage(design, tubes, options);
   clock.lap("built_coverage");
   // One closest-point query on the part for the clearances and Eq. 1.
@@ -1188,10 +1194,12 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   }
   if (job.drawings) {
     write_drawings(out, job, part.source, f.job, tubes.designs.size(), channel, console);
+    console.progress("overviews of the mold halves");
     write_overviews(out, job, part, design, tubes, options);
     clock.lap("drawings");
   }
 
+  console.progress("tables, maps, report.json and report.html");
   write_outputs(out, job, part, design, tubes, suggestion, step, flows, heat, delta_t,
                 delta_t_check, clock);
   out.commit();

@@ -2,16 +2,26 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
+#include <mutex>
 
 #include "export/tables.h"
 
 namespace spiralcool::cli {
 
-Console::Console(bool quiet) : quiet_(quiet), progress_(!quiet && ::isatty(2)) {}
+Console::Console(bool quiet)
+    : quiet_(quiet), progress_(!quiet && ::isatty(2)), start_(std::chrono::steady_clock::now()) {}
 
 void Console::progress(const std::string& what) const {
-  if (progress_) std::cerr << "spiralcool: " << what << "\n";
+  if (!progress_) return;
+  // Stages tell from several threads at once: one whole line each.
+  static std::mutex one_line;
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  char at[32];
+  std::snprintf(at, sizeof at, "%5.1f s", s);
+  const std::lock_guard<std::mutex> lock(one_line);
+  std::cerr << "spiralcool: " << at << "  " << what << "\n" << std::flush;
 }
 
 void Console::warning(const std::string& what) const {

@@ -3,6 +3,7 @@
 /// What spiralcool says on stderr besides its one `error:` line: progress (only when a person is
 /// watching), warnings, and one line per failed check. `--quiet` silences all of it.
 
+#include <chrono>
 #include <string>
 
 #include "bending/tube_design.h"
@@ -13,7 +14,8 @@ namespace spiralcool::cli {
 class Console {
  public:
   explicit Console(bool quiet);
-  /// "spiralcool: what", when stderr is a terminal and not quiet.
+  /// "spiralcool:   3.2 s  what" (the time since the console was made), when stderr is a
+  /// terminal and not quiet. Safe to call from several threads; never reaches a file or a pipe.
   void progress(const std::string& what) const;
   /// "warning: what", unless quiet.
   void warning(const std::string& what) const;
@@ -31,6 +33,7 @@ class Console {
 
  private:
   bool quiet_, progress_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace spiralcool::cli

@@ -1,6 +1,6 @@
 // `spiralcool --version`: the tool's version and those of the libraries it was built with, each
-// from the library's own version header (OpenCASCADE's through step/, the one floor that includes
-// it).
+// from the library's own version header (OpenCASCADE's through step/step_api.h, which loads nothing
+// for it).
 
 #include <OpenMesh/Core/System/config.h>
 #include <openvdb/version.h>
@@ -13,7 +13,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "step/step_part.h"
+#include "step/step_api.h"
 
 namespace spiralcool::cli {
 
@@ -35,7 +35,7 @@ std::string version_text() {
   library("Eigen " + dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION));
   library(std::string("OpenVDB ") + OPENVDB_LIBRARY_VERSION_STRING);
   library(std::string("TBB ") + TBB_VERSION_STRING);
-  library(step_library_version());
+  library(opencascade_version());
   library(std::string("CLI11 ") + CLI11_VERSION);
   library("nlohmann-json " + dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
                                     NLOHMANN_JSON_VERSION_PATCH));

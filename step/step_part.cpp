@@ -6,7 +6,6 @@
 #include <Poly_Triangulation.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
-#include <Standard_Version.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
@@ -110,16 +109,6 @@ void check_step_numbers(const std::string& path) {
 }
 
 }  // namespace
-
-std::string step_library_version() {
-  return "OpenCASCADE " OCC_VERSION_COMPLETE;
-}
-
-bool is_step_path(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".step" || ext == ".stp";
-}
 
 namespace {
 

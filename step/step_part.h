@@ -3,6 +3,8 @@
 /// STEP parts: read with OpenCASCADE, tessellated with BRepMesh into the mesh type of core, through
 /// the same validation and repairs as a mesh file. OpenCASCADE's headers stay in step_part.cpp.
 
+#include <cctype>
+#include <filesystem>
 #include <string>
 
 #include "core/mesh/mesh_io.h"
@@ -16,12 +18,13 @@ struct StepReadOptions {
   double time_limit_s = 300.0;
 };
 
-/// "OpenCASCADE 7.6.3": the version the STEP reader was built with, for `spiralcool --version`
-/// (which thus needs no OpenCASCADE header of its own).
-std::string step_library_version();
-
-/// True for a path ending in .step or .stp (any case).
-bool is_step_path(const std::string& path);
+/// True for a path ending in .step or .stp (any case). Inline: the CLI asks it of every part
+/// without loading the plugin (step_api.h).
+inline bool is_step_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".step" || ext == ".stp";
+}
 
 /// Reads the solids of a STEP file as one closed mesh (millimetres). The result's format is "step".
 /// OpenCASCADE reads and tessellates in a child process (fork): its crash, or its running past

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <limits>
 
 #include "core/errors.h"
@@ -81,6 +82,10 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   d.part_area_mm2 = surface_area(part);
   timer.lap("design_rules");
 
+  auto tell = [&o](const std::string& what) {
+    if (o.progress) o.progress(what);
+  };
+  tell("offset of the part at l_m = " + short_number(lm) + " mm");
   OffsetOptions oo;
   oo.distance_mm = lm;
   oo.voxel_mm = std::min(o.edge_pitches * W, 0.5 * lm);
@@ -90,6 +95,7 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   d.offset_voxels = off.active_voxels;
   timer.lap("offset");
 
+  tell("mold halves, keep-outs");
   MoldHalvesOptions ho = o.halves;
   ho.block = d.block;
   ho.parting_clearance_mm = o.parting_clearance_mm.value_or(o.parting_clearance_pitches * W);
@@ -162,8 +168,12 @@ PartDesign design_part(const Mesh& part, const PartPipelineOptions& o) {
   }
   // The pieces are designed independently, so side by side: each result goes to its own slot,
   // and everything that depends on the order (names, channel numbers) follows in order.
+  std::atomic<size_t> designed{0};
+  tell("channels on " + std::to_string(candidates.size()) + " working-surface pieces");
   tbb::parallel_for(size_t(0), candidates.size(), [&](size_t i) {
     candidates[i].design = design_surface(candidates[i].mesh, so);
+    tell("working-surface piece " + std::to_string(++designed) + " of " +
+         std::to_string(candidates.size()) + " laid out");
   });
   // Per piece, whole or cut along its creases: the variant whose channels cover more area (the
   // whole on a tie). Areas, not shares: the cut takes the crease's band out of what counts.

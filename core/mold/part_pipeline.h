@@ -6,6 +6,7 @@
 /// the job and writes files; everything between lives here.
 
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@
 namespace spiralcool {
 
 struct PartPipelineOptions {
+  /// Told what starts, for a person watching (the CLI prints it on a terminal only). It may be
+  /// called from several threads at once, and in no fixed order while the pieces are designed.
+  std::function<void(const std::string&)> progress;
   DesignRuleOptions rules;      ///< materials, wall, cycle, bore; depth and pitch if given
   MoldHalvesOptions halves;     ///< draw direction, parting plane, block
   double edge_pitches = 0.125;  ///< working-surface edge length (voxel size) in pitches: W/8

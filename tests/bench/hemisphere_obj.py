@@ -6,36 +6,25 @@ boundary distance is R (pi/2 - theta), theta the polar angle, the reference for 
   python3 tests/bench/hemisphere_obj.py RINGS OUT.obj [R]
 """
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "corpus"))
+from make_corpus import ring_triangles  # noqa: E402  (the same disk's triangles)
 
 
 def main():
     rings = int(sys.argv[1])
     out = sys.argv[2]
     radius = float(sys.argv[3]) if len(sys.argv) > 3 else 100.0
-    pts, start = [(0.0, 0.0, radius)], [0]
+    pts = [(0.0, 0.0, radius)]
     for k in range(1, rings + 1):
-        start.append(len(pts))
         theta = 0.5 * math.pi * k / rings
         for i in range(6 * k):
             phi = 2 * math.pi * i / (6 * k)
             pts.append((radius * math.sin(theta) * math.cos(phi),
                         radius * math.sin(theta) * math.sin(phi), radius * math.cos(theta)))
-    tris = []
-    for k in range(1, rings + 1):
-        inner = [0] if k == 1 else [start[k - 1] + i for i in range(6 * (k - 1))]
-        outer = [start[k] + i for i in range(6 * k)]
-        ni, no = len(inner), len(outer)
-        i = o = 0
-        while i < ni or o < no:
-            ai = (i + 1) / ni if ni > 1 else 2.0
-            ao = (o + 1) / no
-            if o < no and (i >= ni or ni == 1 or ao <= ai):
-                tris.append((inner[i % ni], outer[o], outer[(o + 1) % no]))
-                o += 1
-            else:
-                tris.append((inner[i % ni], outer[o % no], inner[(i + 1) % ni]))
-                i += 1
+    tris = ring_triangles(rings)
     with open(out, "w") as f:
         f.write("# open hemisphere, R = %g mm, %d rings, %d triangles\n" % (radius, rings, len(tris)))
         f.write("".join("v %.9g %.9g %.9g\n" % p for p in pts))

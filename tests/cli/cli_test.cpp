@@ -136,6 +136,34 @@ TEST(Cli, VersionNamesTheLibraries) {
     EXPECT_NE(r.out.find(library), std::string::npos) << library << " in\n" << r.out;
 }
 
+// OpenCASCADE sits in a plugin loaded at first use (step/step_api.h): the commands that need no CAD
+// never map its libraries (the dynamic loader's own log, LD_DEBUG=libs, lists every library it
+// loads), and those that do load it.
+TEST(Cli, CommandsWithoutCadDoNotLoadOpenCascade) {
+  auto loads_occt = [](const Outcome& r) { return r.err.find("libTKernel") != std::string::npos; };
+  const fs::path csv = scratch() / "no_occt.csv";
+  Outcome r = run("bdm dome --out " + csv.string(), "LD_DEBUG=libs ");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_FALSE(loads_occt(r));
+  r = run("--version", "LD_DEBUG=libs ");
+  EXPECT_NE(r.out.find("OpenCASCADE 7."), std::string::npos) << r.out;
+  EXPECT_FALSE(loads_occt(r));
+  r = run("spiral dome --pitch 20 --out " + (scratch() / "no_occt_spiral").string(),
+          "LD_DEBUG=libs ");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_FALSE(loads_occt(r));
+  // A STEP part loads it, and reads.
+  const fs::path step = scratch() / "plugin_box.step";
+  ASSERT_TRUE(fixtures::write_box_step(step.string(), 160, 120, 50));
+  const fs::path job = scratch() / "plugin_box.toml";
+  write_text(job, "[output]\nstep = false\ndrawings = false\nsuggest_tube = false\n");
+  r = run("run -q " + step.string() + " --job " + job.string() + " --out " +
+              (scratch() / "plugin_box").string(),
+          "LD_DEBUG=libs ");
+  EXPECT_LE(r.status, 1);
+  EXPECT_TRUE(loads_occt(r));
+}
+
 TEST(Cli, RunHelpSaysPartMayBeAStepFile) {
   const Outcome r = run("run --help");
   EXPECT_EQ(r.status, 0);
@@ -153,6 +181,35 @@ TEST(Cli, ListKeysPrintsEveryJobKey) {
         "| `[bender] min_clr` | 3 x od |", "| `[[ejector_pin]] at` | (required) |",
         "| `[[keep_out]] cylinder.diameter` | (required) |", "| `[output] drawings` | true |"})
     EXPECT_NE(r.out.find(row), std::string::npos) << row << " in\n" << r.out;
+}
+
+// Progress, stage by stage with the time so far, only for a person watching: on a terminal (here
+// a pseudo-terminal, script(1)), never into a file or a pipe, and not with --quiet.
+TEST(Cli, ProgressGoesToATerminalOnly) {
+  const fs::path job = scratch() / "progress.toml";
+  write_text(job, "[output]\nstep = false\ndrawings = false\nsuggest_tube = false\n");
+  const std::string args = "run --job " + job.string() + " --out ";
+  const std::string cmd =
+      std::string(SPIRALCOOL_EXE) + " " + args + (scratch() / "progress_tty").string();
+  Outcome tty;
+  {
+    FILE* p = popen(("script -q -e -c '" + cmd + "' /dev/null </dev/null").c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) tty.out.append(buf, n);
+    const int st = pclose(p);
+    tty.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  }
+  EXPECT_LE(tty.status, 1) << tty.out;
+  for (const char* line :
+       {"spiralcool: ", " s  offset of the part at l_m = 12.7 mm", "working-surface piece 1 of ",
+        "tube cavity-1 bent (", " of 4)", "legs, tubes and bending tables"})
+    EXPECT_NE(tty.out.find(line), std::string::npos) << line << " in\n" << tty.out;
+  const Outcome piped = run(args + (scratch() / "progress_pipe").string());
+  EXPECT_LE(piped.status, 1);
+  EXPECT_EQ(piped.err.find("offset of the part"), std::string::npos) << piped.err;
+  EXPECT_EQ(piped.err.find("working-surface piece"), std::string::npos) << piped.err;
 }
 
 // --quiet silences everything but the error line: warnings (repairs, an open part) and the

@@ -64,19 +64,15 @@ def plate(n=10, size=200.0):
     return pts, tris
 
 
-def disk(rings=10, radius=100.0):
-    """A disk of radius mm: a centre and rings of 6k vertices, strips between them. A working
-    surface on which the spiral passes every check, for the inputs that are read with repairs."""
-    pts, ring_start = [(0.0, 0.0, 0.0)], [0]
-    for k in range(1, rings + 1):
-        ring_start.append(len(pts))
-        for i in range(6 * k):
-            a = 2 * math.pi * i / (6 * k)
-            pts.append((radius * k / rings * math.cos(a), radius * k / rings * math.sin(a), 0.0))
+def ring_triangles(rings):
+    """The triangles of a disk of `rings` rings round a centre vertex 0, ring k holding 6k vertices
+    in order of angle (vertex numbers run ring by ring): strips walked by angle between
+    neighbouring rings. Also tests/bench/hemisphere_obj.py's."""
+    start = [0] + [1 + 3 * (k - 1) * k for k in range(1, rings + 1)]
     tris = []
     for k in range(1, rings + 1):
-        inner = [0] if k == 1 else [ring_start[k - 1] + i for i in range(6 * (k - 1))]
-        outer = [ring_start[k] + i for i in range(6 * k)]
+        inner = [0] if k == 1 else [start[k - 1] + i for i in range(6 * (k - 1))]
+        outer = [start[k] + i for i in range(6 * k)]
         ni, no = len(inner), len(outer)
         i = o = 0
         # Walk both rings by angle, always advancing the one whose next vertex comes first.
@@ -89,7 +85,18 @@ def disk(rings=10, radius=100.0):
             else:
                 tris.append((inner[i % ni], outer[o % no], inner[(i + 1) % ni]))
                 i += 1
-    return pts, tris
+    return tris
+
+
+def disk(rings=10, radius=100.0):
+    """A disk of radius mm: a centre and rings of 6k vertices. A working surface on which the
+    spiral passes every check, for the inputs that are read with repairs."""
+    pts = [(0.0, 0.0, 0.0)]
+    for k in range(1, rings + 1):
+        for i in range(6 * k):
+            a = 2 * math.pi * i / (6 * k)
+            pts.append((radius * k / rings * math.cos(a), radius * k / rings * math.sin(a), 0.0))
+    return pts, ring_triangles(rings)
 
 
 def obj(pts, faces, one_based=True):
