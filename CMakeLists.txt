@@ -37,7 +37,8 @@ if(SPIRALCOOL_FUZZ)
   endif()
   # Coverage for libFuzzer's guidance in every library, and the sanitizers that turn a silent
   # memory error into a finding; the targets alone link libFuzzer's main (tests/fuzz).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

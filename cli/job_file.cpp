@@ -49,7 +49,7 @@ const Range kWaterTemp{10, 60, false, false};
 constexpr double kMinToleranceMm = 0.05;
 /// A bore and a tube's inner diameter further apart than this disagree (tube sizes are given to
 /// 0.01 mm).
-constexpr double kBoreMatchMm = 0.005;  // where bending/flow.h knows water's properties
+constexpr double kBoreMatchMm = 0.005;
 
 /// A key read by dedicated code (an inline table of its own).
 struct ByHand {};
@@ -941,6 +941,8 @@ Job read_job(const std::string& path, const std::string& part) {
 }
 
 void match_bore_and_tube(Job& j) {
+  // A wall of half the od or more has no inside to match: check_job names the wall.
+  if (!(2 * j.tube_wall_mm < j.tube_od_mm)) return;
   const bool bore = j.given.count("channel.bore"), od = j.given.count("tube.od");
   const double id = j.tube_od_mm - 2 * j.tube_wall_mm;
   auto mm = [](double v) { return format_number(v) + " mm"; };

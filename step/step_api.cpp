@@ -23,20 +23,24 @@ std::filesystem::path executable_folder() {
 }
 
 const StepApi* load() {
-  std::string why;
   void* handle = nullptr;
   const std::filesystem::path beside = executable_folder() / kPlugin;
   std::error_code ec;
-  if (!beside.empty() && std::filesystem::exists(beside, ec))
+  // The plugin built with this executable, beside it; only without one the loader's search path
+  // (an installed copy). One that is there but does not load is an error, not a reason to take
+  // another copy from elsewhere.
+  if (!executable_folder().empty() && std::filesystem::exists(beside, ec)) {
     handle = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    if (const char* e = dlerror()) why = e;
+    if (!handle) {
+      const char* e = dlerror();
+      throw Error(beside.string() + ": cannot be loaded: " + (e ? e : "unknown"));
+    }
+  } else {
     handle = dlopen(kPlugin, RTLD_NOW | RTLD_LOCAL);
-  }
-  if (!handle) {
-    const char* e = dlerror();
-    throw Error(std::string(kPlugin) +
-                ": cannot be loaded: " + (why.empty() ? (e ? e : "not found") : why));
+    if (!handle) {
+      const char* e = dlerror();
+      throw Error(std::string(kPlugin) + ": cannot be loaded: " + (e ? e : "not found"));
+    }
   }
   using Entry = const StepApi* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(handle, "spiralcool_step_api_v1"));

@@ -11,7 +11,10 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -177,6 +180,27 @@ void write_all(int fd, const void* data, size_t n) {
 }
 
 /// The child's side: the soup, or the one-line refusal, down the pipe. Its first byte says which.
+/// The child's first acts: a crash is its own death, not a report of the parent's sanitizer or
+/// fuzzer (their handlers are inherited through fork, and would print or write files); it prints
+/// nothing (the parent says what went wrong, in one line); it dies with its parent, and within
+/// its time limit of CPU even if nobody waits for it.
+void become_reader_child(int keep_fd, double time_limit_s) {
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTERM}) std::signal(sig, SIG_DFL);
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) {
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    if (null > 2) ::close(null);
+  }
+  // Other descriptors inherited from the parent (another reader's pipe) are not ours to hold.
+  for (int fd = 3; fd < 1024; ++fd)
+    if (fd != keep_fd) ::close(fd);
+  const rlim_t cpu = static_cast<rlim_t>(std::ceil(time_limit_s)) + 1;
+  const rlimit limit{cpu, cpu};
+  ::setrlimit(RLIMIT_CPU, &limit);
+}
+
 void send_soup(int fd, const std::string& path, const StepReadOptions& o) {
   try {
     const StepSoup soup = read_step_soup(path, o);
@@ -190,7 +214,9 @@ void send_soup(int fd, const std::string& path, const StepReadOptions& o) {
       write_all(fd, t, sizeof t);
     }
   } catch (const std::exception& e) {
-    const std::string what = e.what();
+    // InputError names the file already; anything else (bad_alloc) gets it here.
+    std::string what = e.what();
+    if (what.rfind(path + ":", 0) != 0) what = path + ": OpenCASCADE failed reading it: " + what;
     write_all(fd, "E", 1);
     write_all(fd, what.data(), what.size());
   } catch (...) {
@@ -209,9 +235,13 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
   // OpenCASCADE's translator dereferences what a malformed file leaves null (a segmentation fault
   // found by fuzz_step within 36 inputs) and can loop on others (design/bad-input.md). It reads in
   // a child process, so that a crash or a hang there is one line here and the tool lives on.
+  if (!(o.time_limit_s > 0) || !std::isfinite(o.time_limit_s))
+    throw InputError(path + ": time limit " + short_number(o.time_limit_s) + " s; must be > 0");
   int fds[2];
-  if (::pipe(fds) != 0) throw InputError(path + ": cannot start the STEP reader (pipe)");
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw InputError(path + ": cannot start the STEP reader (pipe)");
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -219,12 +249,30 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
     throw InputError(path + ": cannot start the STEP reader (fork)");
   }
   if (pid == 0) {
-    ::close(fds[0]);
+    become_reader_child(fds[1], o.time_limit_s);
+    if (::getppid() != parent) ::_exit(1);  // the parent died before PR_SET_PDEATHSIG took hold
     send_soup(fds[1], path, o);
     ::close(fds[1]);
     ::_exit(0);  // no destructors or atexit handlers of the parent's state
   }
   ::close(fds[1]);
+  // Whatever happens below (an allocation failing included), the child is stopped and reaped and
+  // the pipe closed.
+  struct Reaper {
+    pid_t pid;
+    int fd;
+    bool reaped = false;
+    int status = 0;
+    void reap(bool kill_first) {
+      if (fd >= 0) ::close(fd), fd = -1;
+      if (reaped) return;
+      if (kill_first) ::kill(pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      reaped = true;
+    }
+    ~Reaper() { reap(true); }
+  } child{pid, fds[0]};
   std::string bytes;
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(o.time_limit_s);
@@ -237,28 +285,28 @@ MeshReadResult read_step_part(const std::string& path, const StepReadOptions& o)
       timed_out = true;
       break;
     }
-    pollfd pfd{fds[0], POLLIN, 0};
+    pollfd pfd{child.fd, POLLIN, 0};
     const int ready = ::poll(&pfd, 1, static_cast<int>(std::min(left, 1.0) * 1000) + 1);
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) continue;
-    const ssize_t k = ::read(fds[0], buf, sizeof buf);
+    const ssize_t k = ::read(child.fd, buf, sizeof buf);
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) break;
     bytes.append(buf, static_cast<size_t>(k));
   }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timed_out)
+  child.reap(timed_out);
+  const int status = child.status;
+  // The child's own CPU limit (SIGXCPU) is the same deadline seen from inside.
+  if (timed_out || (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU))
     throw InputError(path + ": OpenCASCADE did not finish reading it in " +
                      short_number(o.time_limit_s) + " s (stopped)");
   if (WIFSIGNALED(status))
     throw InputError(path + ": OpenCASCADE crashed reading it (signal " +
                      std::to_string(WTERMSIG(status)) + "): the file is malformed");
   if (bytes.empty() || (bytes[0] != 'S' && bytes[0] != 'E'))
-    throw InputError(path + ": the STEP reader ended without an answer");
+    throw InputError(path + ": OpenCASCADE failed reading it (its reader ended with status " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                     " and no answer): the file is malformed");
   if (bytes[0] == 'E') throw InputError(bytes.substr(1));
   size_t at = 1;
   auto take = [&](void* out, size_t n) {

@@ -65,6 +65,11 @@ void add_edges(const TopoDS_Shape& compound, const HiddenLineOptions& o,
 }  // namespace
 
 std::vector<Polyline2> chain_polylines(std::vector<Polyline2> pieces, double tolerance_mm) {
+  if (!(tolerance_mm > 0) || !std::isfinite(tolerance_mm))
+    throw Error("chain_polylines: tolerance " + std::to_string(tolerance_mm) + " mm; must be > 0");
+  for (const Polyline2& l : pieces)
+    for (const Eigen::Vector2d& p : l)
+      if (!p.allFinite()) throw Error("chain_polylines: a point is not finite");
   // Ends are matched on a grid of the tolerance: an end looks in its own cell and the eight
   // round it, so two ends closer than the tolerance always meet whatever cell each falls in.
   using Cell = std::pair<long long, long long>;
@@ -114,7 +119,8 @@ std::vector<Polyline2> chain_polylines(std::vector<Polyline2> pieces, double tol
     while (degree[at] == 2) {
       const std::vector<size_t> next = partners(at);
       const size_t f = next.front();
-      if (used[f / 2]) break;
+      // Both ends must see only each other (closeness within a tolerance is not transitive).
+      if (used[f / 2] || degree[f] != 2) break;
       const size_t j = f / 2;
       used[j] = 1;
       Polyline2 piece = pieces[j];

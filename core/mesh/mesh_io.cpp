@@ -727,7 +727,6 @@ std::array<int, 3> ply_xyz_columns(const PlyElement& e) {
   return ix;
 }
 
-/// The exact vertex coordinates of an ASCII body (one record per line), into info.exact_points.
 /// One record of an ASCII body, on its own line as every writer puts it, against its element's
 /// properties: a number per scalar, and per list a count (a whole number no larger than the line
 /// holds) and that many numbers; nothing left over. OpenMesh reads the body token by token, so a
@@ -762,6 +761,8 @@ void check_ply_ascii_record(const std::string& what, size_t line_number, const P
                    ", more than its header declares (" + std::to_string(k) + ")");
 }
 
+/// The exact vertex coordinates of an ASCII body (one record per line), into info.exact_points;
+/// every record of every element checked against the header.
 void scan_ply_ascii_vertices(const std::string& what, const std::string& bytes, const PlyHeader& h,
                              ScanInfo& info) {
   // Check the vertex coordinates ourselves, since istream turns "nan" into a silent failure that

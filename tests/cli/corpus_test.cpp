@@ -71,6 +71,7 @@ Ran run_measured(const std::vector<std::string>& args, const fs::path& err_file)
     _exit(127);
   }
   Ran r;
+  if (pid < 0) return r;  // status -1: the row fails
   int st = 0;
   rusage use{};
   wait4(pid, &st, 0, &use);

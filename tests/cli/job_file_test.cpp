@@ -1,6 +1,7 @@
 #include "cli/job_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,9 @@ namespace fs = std::filesystem;
 namespace {
 
 Job job_of(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("spiralcool_job_file_test_" + name + ".toml");
+  // The process id in the name: the release and sanitizer suites may run side by side.
+  const fs::path p = fs::temp_directory_path() / ("spiralcool_job_file_test_" +
+                                                  std::to_string(getpid()) + "_" + name + ".toml");
   std::ofstream(p) << text;
   Job j = read_job(p.string());
   fs::remove(p);

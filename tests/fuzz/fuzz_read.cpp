@@ -44,7 +44,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 #if defined(SPIRALCOOL_FUZZ_MESH)
     spiralcool::read_mesh(path);
 #elif defined(SPIRALCOOL_FUZZ_STEP)
-    spiralcool::read_step_part(path);
+    // Below libFuzzer's -timeout (10 s): a hang is the reader's refusal, not the harness's kill.
+    spiralcool::StepReadOptions o;
+    o.time_limit_s = 5;
+    spiralcool::read_step_part(path, o);
 #elif defined(SPIRALCOOL_FUZZ_JOB)
     spiralcool::cli::read_job(path);
 #endif
