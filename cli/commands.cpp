@@ -709,7 +709,7 @@ std::vector<CoolantFlow> coolant_flows(const Job& job, size_t n, Channel channel
   fo.flow_lpm = job.flow_lpm;
   fo.target_reynolds = job.target_reynolds;
   fo.coolant_temp_c = job.coolant_temp_c;
-  fo.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
+  fo.bore_mm = job.tube_inner_mm();
   std::vector<CoolantFlow> flows;
   for (size_t i = 0; i < n; ++i) {
     const CadChannel c = channel(i);
@@ -801,7 +801,7 @@ DeltaTMap mold_delta_t(const Job& job, const LoadedPart& part, const PartDesign&
   const double factor_per_m = pl.density * cp * (0.5 * job.thickness_mm * 1e-3) /
                               (job.cycle_time_s * job.mold.conductivity);
   o.kelvin_per_mm = factor_per_m * melt_drop * 1e-3;
-  o.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
+  o.bore_mm = job.tube_inner_mm();
   const double W = d.rules.pitch_mm;
   o.judged_within_mm = d.rules.depth_mm + 0.25 * W;
   o.part_query = &on_part;
@@ -1138,7 +1138,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   clock.lap("read_part");
 
   PartPipelineOptions options = part_options(job);
-  options.progress = [&console](const std::string& what) { console.progress(what); };
+  options.progress = console.progress_sink();
   console.progress("design rules (Eq. 1-2)");
   PartDesign design = part_design(part, options, console);
   clock.skip();  // the part pipeline times its own stages
@@ -1146,9 +1146,7 @@ int run_run(const RunFlags& f, const CommonFlags& common) {
   console.progress("legs, tubes and bending tables");
   ChannelTubesOptions tube_options_with_progress =
       channel_tubes_options(job, design, options, part.mesh);
-  tube_options_with_progress.progress = [&console](const std::string& what) {
-    console.progress(what);
-  };
+  tube_options_with_progress.progress = console.progress_sink();
   Tubes tubes = channel_tubes(design, tube_options_with_progress, job, part, options);
   clock.lap("tubes");
   // Each channel as the checks and the CAD exports take it.
@@ -1266,7 +1264,7 @@ Job bend_job(const BendFlags& f) {
   if (!f.dies.empty()) flag("bender.dies", "--die", job.dies_mm, f.dies);
   if (f.clamp_mm) flag("bender.clamp", "--clamp", job.clamp_mm, *f.clamp_mm);
   // bend lays out nothing: the bore is the tube's, whatever flags changed it.
-  if (job.tube_od_mm > 2 * job.tube_wall_mm) job.bore_mm = job.tube_od_mm - 2 * job.tube_wall_mm;
+  if (job.tube_inner_mm() > 0) job.bore_mm = job.tube_inner_mm();
   check_job(job);
   echo_job(job);
   return job;

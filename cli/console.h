@@ -4,6 +4,7 @@
 /// watching), warnings, and one line per failed check. `--quiet` silences all of it.
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "bending/tube_design.h"
@@ -17,6 +18,11 @@ class Console {
   /// "spiralcool:   3.2 s  what" (the time since the console was made), when stderr is a
   /// terminal and not quiet. Safe to call from several threads; never reaches a file or a pipe.
   void progress(const std::string& what) const;
+  /// progress() as a callback for the stages' options (PartPipelineOptions, ChannelTubesOptions);
+  /// the console must outlive it.
+  std::function<void(const std::string&)> progress_sink() const {
+    return [this](const std::string& what) { progress(what); };
+  }
   /// "warning: what", unless quiet.
   void warning(const std::string& what) const;
   /// "suggestion: what", unless quiet: a change to the job that would meet a target.

@@ -944,7 +944,7 @@ void match_bore_and_tube(Job& j) {
   // A wall of half the od or more has no inside to match: check_job names the wall.
   if (!(2 * j.tube_wall_mm < j.tube_od_mm)) return;
   const bool bore = j.given.count("channel.bore"), od = j.given.count("tube.od");
-  const double id = j.tube_od_mm - 2 * j.tube_wall_mm;
+  const double id = j.tube_inner_mm();
   auto mm = [](double v) { return format_number(v) + " mm"; };
   if (bore && od) {
     if (std::abs(id - j.bore_mm) > kBoreMatchMm)

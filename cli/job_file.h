@@ -81,6 +81,8 @@ struct Job {
   std::vector<double> dies_mm;     ///< rotary-draw die radii; none: one die at min_clr()
   std::optional<double> clamp_mm;  ///< rotary-draw clamp length; none: 3 × OD
   double min_clr() const { return min_clr_mm ? *min_clr_mm : 3.0 * tube_od_mm; }
+  /// The tube's inner diameter, where the coolant runs: od − 2 × wall.
+  double tube_inner_mm() const { return tube_od_mm - 2 * tube_wall_mm; }
   std::vector<double> dies() const {
     return dies_mm.empty() ? std::vector<double>{min_clr()} : dies_mm;
   }
